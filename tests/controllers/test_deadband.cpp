@@ -7,6 +7,7 @@
 #include <hosm/core/concepts.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -202,4 +203,16 @@ TEMPLATE_TEST_CASE("Deadband: invalid width (negative, NaN, Inf) throws naming '
   }
   REQUIRE(Deadband<S>::check(S(0)).ok());
   REQUIRE(Deadband<S>::check(S(2.5e-6)).ok());
+}
+
+TEMPLATE_TEST_CASE("Deadbanded: the channel kernels see sigma_db like the whole-signal term, bit "
+                   "for bit",
+                   "[controllers][deadband][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  using Term = Deadbanded<SmoothPI<V>>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<Term>);
+  // Width 1e-6: channel 2 (|σ| ~ 1e-7 … 5e-6) goes in and out of the deadband.
+  const Term law(SmoothPI<V>(TestType(0.01), TestType(1)), Deadband<TestType>(TestType(1e-6)));
+  hosm::test::require_law_kernels_match(
+      law, law, [](const Term& t) { return std::vector<V>{t.term().integral()}; });
 }

@@ -13,6 +13,7 @@
 #include <hosm/sim/sampled_data_loop.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -213,4 +214,27 @@ TEST_CASE("DisturbanceCompensation: a vector signal gives the scalar result per 
   REQUIRE_THAT(vec.smooth_estimate()[0], close_to(ch0.smooth_estimate(), 1e-12, 1e-15));
   REQUIRE_THAT(vec.smooth_estimate()[1], close_to(ch1.smooth_estimate(), 1e-12, 1e-15));
   REQUIRE(vec.smooth_estimate()[0] != 0.0);
+}
+
+TEMPLATE_TEST_CASE("DisturbanceCompensation: the channel kernels give the whole-signal output, "
+                   "estimates and states bit for bit",
+                   "[controllers][disturbance_compensation][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  using Law = DisturbanceCompensation<SuperTwistingObserver<V>, hosm::PaperFilterCascade<V>>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<Law>);
+  const Law law(SuperTwistingObserver<V>(TestType(3), TestType(4)),
+                hosm::paper_filter_cascade<V>());
+  hosm::test::require_law_kernels_match(law, law, [](const Law& l) {
+    return std::vector<V>{l.estimate(),
+                          l.smooth_estimate(),
+                          l.observer().sigma_hat(),
+                          l.observer().integral(),
+                          l.observer().error(),
+                          l.filter().first().z3(),
+                          l.filter().first().integral(),
+                          l.filter().second().z1(),
+                          l.filter().second().z2(),
+                          l.filter().second().integral(),
+                          l.filter().second().manifold()};
+  });
 }

@@ -4,6 +4,7 @@
 #include <hosm/core/concepts.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -18,6 +19,7 @@
 #include <concepts>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -101,4 +103,15 @@ TEMPLATE_TEST_CASE("Linear: invalid gain k throws std::invalid_argument naming '
   }
   REQUIRE(Linear<S>::check(S(1)).ok());
   REQUIRE(hosm::try_make<Linear<S>>(S(1)).ok());
+}
+
+TEMPLATE_TEST_CASE("Linear: the channel kernel is channel i of the whole-signal law, bit for bit",
+                   "[controllers][linear][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<Linear<V>>);
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<Linear<TestType>>);
+  const Linear<V> law(TestType(10));
+  hosm::test::require_law_kernels_match(law, law, [](const Linear<V>&) {
+    return std::vector<V>{};
+  });
 }

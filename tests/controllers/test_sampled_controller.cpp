@@ -10,9 +10,11 @@
 #include <hosm/core/concepts.hpp>
 #include <hosm/filters/filter_cascade.hpp>
 #include <hosm/observers/super_twisting_observer.hpp>
+#include <hosm/paper/laws.hpp>
 #include <hosm/plants/sliding_variable_plant.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -301,4 +303,46 @@ TEST_CASE("SampledController: reset reaches the law", "[controllers][sampled_con
   c.reset();
   c.reset();
   REQUIRE(c.law().resets == 2);
+}
+
+TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by channel equals the "
+                   "whole-signal path bit for bit, faults included",
+                   "[controllers][sampled_controller][vector][channelwise]", float, double) {
+  using S = TestType;
+  using V = Eigen::Matrix<S, 4, 1>;
+  using Law = hosm::paper::Eq14Law<V>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<Law>);
+  SampledController<Law> by_channel(hosm::paper::eq14_law<V>(), S(1e-3), S(100));
+  // The reference runs every term through its whole-signal output/advance, one term after
+  // the other (no channel kernel anywhere).
+  using Comp = hosm::paper::PaperCompensation<V>;
+  auto terms = hosm::sum(hosm::test::WholeSignalOnly<Linear<V>>{Linear<V>(S(10))},
+                         hosm::test::WholeSignalOnly<SmoothPI<V>>{SmoothPI<V>(S(0.05), S(5))},
+                         hosm::test::WholeSignalOnly<Comp>{hosm::paper::paper_compensation<V>()});
+  STATIC_REQUIRE_FALSE(hosm::ChannelwiseLaw<decltype(terms)>);
+  SampledController<decltype(terms)> whole(terms, S(1e-3), S(100));
+  auto sigmas = hosm::test::kernel_sigmas<S>();
+  sigmas[50][2] = std::numeric_limits<S>::quiet_NaN();   // a NaN channel
+  sigmas[80][0] = S(150);                                 // outside the plausible range
+  sigmas[81][3] = std::numeric_limits<S>::infinity();    // an infinite channel
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    CAPTURE(k);
+    const V u = by_channel.output(sigmas[k]);
+    REQUIRE(hosm::test::same_bits(u, whole.output(sigmas[k])));
+    REQUIRE(by_channel.last_sample_faulted() == whole.last_sample_faulted());
+    // A broken saturation on one sample: a non-finite applied control.
+    V applied = V(S(0.9) * u);
+    if (k == 120) applied[1] = std::numeric_limits<S>::quiet_NaN();
+    by_channel.advance(sigmas[k], applied);
+    whole.advance(sigmas[k], applied);
+    REQUIRE(hosm::test::same_bits(by_channel.held_output(), whole.held_output()));
+    REQUIRE(hosm::test::same_bits(by_channel.law().template term<1>().integral(),
+                                  whole.law().template term<1>().law.integral()));
+    REQUIRE(hosm::test::same_bits(by_channel.law().template term<2>().filter().second().z1(),
+                                  whole.law().template term<2>().law.filter().second().z1()));
+    REQUIRE(hosm::test::same_bits(by_channel.law().template term<2>().observer().sigma_hat(),
+                                  whole.law().template term<2>().law.observer().sigma_hat()));
+  }
+  REQUIRE(by_channel.fault_count() == 4);
+  REQUIRE(whole.fault_count() == 4);
 }

@@ -10,6 +10,7 @@
 #include <hosm/sim/sampled_data_loop.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -279,4 +280,18 @@ TEMPLATE_TEST_CASE("SmoothPI: invalid alpha1/alpha0/limit throw naming the param
   }
   REQUIRE(SmoothPI<S>::check(S(0.05), S(5)).ok());
   REQUIRE(hosm::try_make<SmoothPI<S>>(S(0.05), S(5)).ok());
+}
+
+TEMPLATE_TEST_CASE("SmoothPI: the channel kernels are channel i of output and advance, bit for "
+                   "bit, with and without an integral clamp",
+                   "[controllers][smooth_pi][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<SmoothPI<V>>);
+  const auto states = [](const auto& law) { return std::vector<V>{law.integral()}; };
+  const SmoothPI<V> plain(TestType(0.05), TestType(5));
+  hosm::test::require_law_kernels_match(plain, plain, states);
+  // A clamp that bites on channel 3 (σ ≈ 50, so I grows by ~3.7e-3 per sample).
+  const SmoothPI<V, hosm::IntegralClamp<TestType>> clamped(TestType(0.05), TestType(5),
+                                                           hosm::IntegralClamp{TestType(0.1)});
+  hosm::test::require_law_kernels_match(clamped, clamped, states);
 }

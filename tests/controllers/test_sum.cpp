@@ -6,8 +6,10 @@
 #include <hosm/controllers/sum.hpp>
 #include <hosm/controllers/super_twisting.hpp>
 #include <hosm/core/concepts.hpp>
+#include <hosm/paper/laws.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -170,4 +172,48 @@ TEST_CASE("LawSum: constructible from a tuple, terms() exposes it", "[controller
   REQUIRE(std::get<0>(law.terms()).gain() == 2.0);
   REQUIRE(law.term<1>().rho() == 4.0);
   REQUIRE_THAT(law.output(Sample<double>{0, 0.0, 0.25, 1e-3}), close_to(-0.5 - 2.0));
+}
+
+
+TEMPLATE_TEST_CASE("LawSum: on a vector signal the fused channel-by-channel pass equals the "
+                   "term-by-term pass bit for bit (eq. 14 terms)",
+                   "[controllers][sum][vector][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  using S = TestType;
+  auto fused = hosm::paper::eq14_law<V>();
+  STATIC_REQUIRE(decltype(fused)::channelwise);
+  using Comp = hosm::paper::PaperCompensation<V>;
+  auto per_term = hosm::sum(hosm::test::WholeSignalOnly<Linear<V>>{Linear<V>(S(10))},
+                            hosm::test::WholeSignalOnly<SmoothPI<V>>{SmoothPI<V>(S(0.05), S(5))},
+                            hosm::test::WholeSignalOnly<Comp>{hosm::paper::paper_compensation<V>()});
+  STATIC_REQUIRE_FALSE(decltype(per_term)::channelwise);
+  const auto sigmas = hosm::test::kernel_sigmas<S>();
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    const Sample<V> s{static_cast<std::int64_t>(k), S(1e-3) * static_cast<S>(k), sigmas[k],
+                      S(1e-3)};
+    const V u = fused.output(s);
+    CAPTURE(k);
+    REQUIRE(hosm::test::same_bits(u, per_term.output(s)));
+    const V applied = V(S(0.9) * u);
+    fused.advance(s, applied);
+    per_term.advance(s, applied);
+    const auto& a = fused.template term<2>();
+    const auto& b = per_term.template term<2>().law;
+    REQUIRE(hosm::test::same_bits(fused.template term<1>().integral(),
+                                  per_term.template term<1>().law.integral()));
+    REQUIRE(hosm::test::same_bits(a.estimate(), b.estimate()));
+    REQUIRE(hosm::test::same_bits(a.observer().sigma_hat(), b.observer().sigma_hat()));
+    REQUIRE(hosm::test::same_bits(a.filter().second().z1(), b.filter().second().z1()));
+  }
+}
+
+TEST_CASE("LawSum: a sum with one term that has no channel kernel still works term by term",
+          "[controllers][sum][vector][channelwise]") {
+  using V = Eigen::Vector2d;
+  auto mixed = Linear<V>(10.0) + hosm::ContinuousFirstOrder<V>(1.05);
+  STATIC_REQUIRE_FALSE(decltype(mixed)::channelwise);
+  const Sample<V> s{0, 0.0, V(0.5, -2.0), 1e-3};
+  const V u = mixed.output(s);
+  REQUIRE(u[0] == -10.0 * 0.5 + -1.05 * std::sqrt(0.5));
+  REQUIRE(u[1] == -10.0 * -2.0 + 1.05 * std::sqrt(2.0));
 }

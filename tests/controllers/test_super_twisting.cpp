@@ -9,6 +9,7 @@
 #include <hosm/sim/sampled_data_loop.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -25,6 +26,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -167,4 +169,17 @@ TEMPLATE_TEST_CASE("SuperTwisting: invalid rho1/rho0 throw naming the parameter"
   REQUIRE(SuperTwisting<S>::check(S(1.05), S(1.4)).ok());
   REQUIRE(hosm::try_make<SuperTwisting<S>>(S(1.05), S(1.4)).ok());
   REQUIRE_FALSE(hosm::try_make<SuperTwisting<S>>(S(1.05), S(-1.4)).ok());
+}
+
+TEMPLATE_TEST_CASE("SuperTwisting: the channel kernels are channel i of output and advance, bit "
+                   "for bit, with and without an integral clamp",
+                   "[controllers][super_twisting][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseLaw<SuperTwisting<V>>);
+  const auto states = [](const auto& law) { return std::vector<V>{law.integral()}; };
+  const SuperTwisting<V> plain(TestType(1.05), TestType(1.4));
+  hosm::test::require_law_kernels_match(plain, plain, states);
+  const SuperTwisting<V, hosm::IntegralClamp<TestType>> clamped(
+      TestType(1.05), TestType(1.4), hosm::IntegralClamp{TestType(0.05)});
+  hosm::test::require_law_kernels_match(clamped, clamped, states);
 }

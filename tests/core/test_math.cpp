@@ -80,6 +80,18 @@ TEMPLATE_TEST_CASE("sign: +1, -1, and 0 for zero and NaN", "[core][math]", float
     const S expected = x > S(0) ? S(1) : (x < S(0) ? S(-1) : S(0));
     CHECK(hosm::sign(x) == expected);
   }
+  // Exactly +0 (not −0) for both zeros and for NaN of either sign.
+  CHECK_FALSE(std::signbit(hosm::sign(-S(0))));
+  CHECK_FALSE(std::signbit(hosm::sign(S(0))));
+  CHECK_FALSE(std::signbit(hosm::sign(-L::quiet_NaN())));
+  // The run-time form agrees with the constant-evaluated one.
+  constexpr S c_neg = hosm::sign(S(-0.5));
+  constexpr S c_zero = hosm::sign(-S(0));
+  volatile S neg = S(-0.5);
+  volatile S zero = -S(0);
+  CHECK(hosm::sign(static_cast<S>(neg)) == c_neg);
+  CHECK(hosm::sign(static_cast<S>(zero)) == c_zero);
+  CHECK(std::signbit(hosm::sign(static_cast<S>(zero))) == std::signbit(c_zero));
 }
 
 TEMPLATE_TEST_CASE("sig_half, sig_third, sig_two_thirds equal |x|^p·sign(x)", "[core][math]",

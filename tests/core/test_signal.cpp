@@ -134,3 +134,47 @@ TEST_CASE("map_channels is noexcept exactly when the function is", "[core][signa
   CHECK(hosm::map_channels(v, nothrow) == v);
   CHECK(hosm::map_channels(v, may_throw) == v);
 }
+
+TEMPLATE_TEST_CASE("generate_channels and for_each_channel visit every channel index once, in "
+                   "order",
+                   "[core][signal]", (Shape<float, 1>), (Shape<double, 1>), (Shape<double, 3>),
+                   (Shape<float, 64>)) {
+  using V = typename TestType::signal;
+  using S = typename TestType::scalar;
+  const V v = hosm::generate_channels<V>([](int i) { return S(2 * i + 1); });
+  STATIC_REQUIRE(std::is_same_v<decltype(hosm::generate_channels<V>([](int) { return S(0); })),
+                                V>);
+  int expected = 0;
+  hosm::for_each_channel<V>([&](int i) {
+    CHECK(i == expected);
+    CHECK(hosm::channel(v, i) == S(2 * i + 1));
+    ++expected;
+  });
+  CHECK(expected == TestType::m);
+}
+
+TEMPLATE_TEST_CASE("max_abs_channel is the largest |channel|, NaN as soon as one channel is NaN",
+                   "[core][signal]", (Shape<float, 1>), (Shape<double, 1>), (Shape<double, 3>),
+                   (Shape<double, 64>), (Shape<float, 5>)) {
+  using V = typename TestType::signal;
+  using S = typename TestType::scalar;
+  using L = std::numeric_limits<S>;
+  constexpr int m = TestType::m;
+  V v = hosm::generate_channels<V>([](int i) { return S(i % 2 == 0 ? 1 : -1) * S(i) / S(8); });
+  const S largest = S(m - 1) / S(8);
+  CHECK(hosm::max_abs_channel(v) == largest);
+  for (int j = 0; j < m; ++j) {
+    CAPTURE(j);
+    V w = v;
+    hosm::channel(w, j) = -S(1000);
+    CHECK(hosm::max_abs_channel(w) == S(1000));
+    hosm::channel(w, j) = L::quiet_NaN();
+    CHECK(std::isnan(hosm::max_abs_channel(w)));
+    CHECK_FALSE(hosm::all_finite(w));
+    hosm::channel(w, j) = -L::infinity();
+    CHECK(hosm::max_abs_channel(w) == L::infinity());
+    CHECK_FALSE(hosm::all_finite(w));
+    hosm::channel(w, j) = L::max();
+    CHECK(hosm::all_finite(w));
+  }
+}

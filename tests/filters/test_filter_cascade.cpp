@@ -16,6 +16,7 @@
 #include <hosm/filters/filter_cascade.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -210,4 +211,32 @@ TEST_CASE("paper_filter_cascade: a vector signal gives the scalar result per cha
   vec.reset();
   REQUIRE(vec.output() == V::Zero());
   REQUIRE(vec.first().output() == V::Zero());
+}
+
+/// A filter with the whole-signal interface only (no channel kernels).
+template <class V>
+struct FilterWithoutKernels {
+  using signal_type = V;
+  using scalar_type = hosm::scalar_of<V>;
+  SuperTwistingFilter<V> inner;
+  [[nodiscard]] const V& output() const noexcept { return inner.output(); }
+  void advance(const V& x, scalar_type T) noexcept { inner.advance(x, T); }
+  void reset() noexcept { inner.reset(); }
+};
+
+TEMPLATE_TEST_CASE("FilterCascade: the channel kernels run both stages in the whole-signal "
+                   "order, bit for bit; a stage without kernels makes the cascade whole-signal "
+                   "only",
+                   "[filters][filter_cascade][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  using Cascade = hosm::PaperFilterCascade<V>;
+  STATIC_REQUIRE(hosm::ChannelwiseFilter<Cascade>);
+  using Mixed = FilterCascade<FilterWithoutKernels<V>, NonlinearManifoldFilter<V>>;
+  STATIC_REQUIRE(hosm::Filter<Mixed>);
+  STATIC_REQUIRE_FALSE(hosm::ChannelwiseFilter<Mixed>);
+  const Cascade cascade = hosm::paper_filter_cascade<V>();
+  hosm::test::require_filter_kernels_match(cascade, cascade, [](const Cascade& c) {
+    return std::vector<V>{c.first().z3(), c.first().integral(), c.second().z1(),
+                          c.second().z2(), c.second().integral(), c.second().manifold()};
+  });
 }

@@ -7,6 +7,7 @@
 #include <hosm/filters/nonlinear_manifold_filter.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -23,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -204,4 +206,19 @@ TEMPLATE_TEST_CASE("NonlinearManifoldFilter: invalid gains throw naming the para
     REQUIRE_FALSE(hosm::try_make<F>(S(0.2), S(10), bad).ok());
   }
   REQUIRE(F::check(S(0.2), S(10), S(5)).ok());
+}
+
+TEMPLATE_TEST_CASE("NonlinearManifoldFilter: the channel kernels are channel i of output and "
+                   "advance, bit for bit, with and without a clamp",
+                   "[filters][nonlinear_manifold_filter][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseFilter<NonlinearManifoldFilter<V>>);
+  const auto states = [](const auto& f) {
+    return std::vector<V>{f.z1(), f.z2(), f.integral(), f.manifold()};
+  };
+  const NonlinearManifoldFilter<V> plain(TestType(0.2), TestType(10), TestType(5));
+  hosm::test::require_filter_kernels_match(plain, plain, states);
+  const NonlinearManifoldFilter<V, hosm::IntegralClamp<TestType>> clamped(
+      TestType(0.2), TestType(10), TestType(5), hosm::IntegralClamp{TestType(0.05)});
+  hosm::test::require_filter_kernels_match(clamped, clamped, states);
 }

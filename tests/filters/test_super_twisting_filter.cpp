@@ -6,6 +6,7 @@
 #include <hosm/filters/super_twisting_filter.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -22,6 +23,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -161,4 +163,17 @@ TEMPLATE_TEST_CASE("SuperTwistingFilter: invalid lambda1/lambda0 throw naming th
     REQUIRE_FALSE(hosm::try_make<F>(bad, S(2)).ok());
   }
   REQUIRE(F::check(S(1.5), S(2)).ok());
+}
+
+TEMPLATE_TEST_CASE("SuperTwistingFilter: the channel kernels are channel i of output and advance, "
+                   "bit for bit, with and without an integral clamp",
+                   "[filters][super_twisting_filter][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseFilter<SuperTwistingFilter<V>>);
+  const auto states = [](const auto& f) { return std::vector<V>{f.z3(), f.integral()}; };
+  const SuperTwistingFilter<V> plain(TestType(1.5), TestType(2));
+  hosm::test::require_filter_kernels_match(plain, plain, states);
+  const SuperTwistingFilter<V, hosm::IntegralClamp<TestType>> clamped(
+      TestType(1.5), TestType(2), hosm::IntegralClamp{TestType(0.01)});
+  hosm::test::require_filter_kernels_match(clamped, clamped, states);
 }

@@ -6,6 +6,7 @@
 #include <hosm/observers/super_twisting_observer.hpp>
 
 #include "../support/approx.hpp"
+#include "../support/channelwise.hpp"
 #include "../support/reference.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -227,4 +228,20 @@ TEMPLATE_TEST_CASE("SuperTwistingObserver: invalid rho1/rho0 throw naming the pa
     REQUIRE_FALSE(hosm::try_make<O>(S(3), bad).ok());
   }
   REQUIRE(O::check(S(3), S(4)).ok());
+}
+
+TEMPLATE_TEST_CASE("SuperTwistingObserver: the channel kernels are channel i of estimate and "
+                   "advance, bit for bit, with and without an integral clamp",
+                   "[observers][super_twisting_observer][channelwise]", float, double) {
+  using V = Eigen::Matrix<TestType, 4, 1>;
+  STATIC_REQUIRE(hosm::ChannelwiseObserver<SuperTwistingObserver<V>>);
+  STATIC_REQUIRE(hosm::ChannelwiseObserver<SuperTwistingObserver<TestType>>);
+  const auto states = [](const auto& o) {
+    return std::vector<V>{o.estimate(), o.sigma_hat(), o.error(), o.integral()};
+  };
+  const SuperTwistingObserver<V> plain(TestType(3), TestType(4));
+  hosm::test::require_observer_kernels_match(plain, plain, states);
+  const SuperTwistingObserver<V, hosm::IntegralClamp<TestType>> clamped(
+      TestType(3), TestType(4), hosm::IntegralClamp{TestType(0.01)});
+  hosm::test::require_observer_kernels_match(clamped, clamped, states);
 }

@@ -307,6 +307,35 @@ static_assert(!hosm::ControlLaw<hosm::SampledController<hosm::Linear<double>>>);
 static_assert(!hosm::Controller<hosm::Linear<double>>);
 
 // ---------------------------------------------------------------------------------------------
+// ChannelwiseLaw: the paper's terms and their sums expose channel kernels; a sum with one
+// term that does not (a user's law, the continuous first-order law) falls back to the
+// whole-signal path, and is not a ChannelwiseLaw itself.
+// ---------------------------------------------------------------------------------------------
+static_assert(hosm::ChannelwiseLaw<hosm::Linear<V3>>);
+static_assert(hosm::ChannelwiseLaw<hosm::Linear<float>>);
+static_assert(hosm::ChannelwiseLaw<hosm::SmoothPI<V3, hosm::IntegralClamp<double>>>);
+static_assert(hosm::ChannelwiseLaw<hosm::SuperTwisting<Eigen::Vector2f>>);
+static_assert(hosm::ChannelwiseLaw<hosm::Deadbanded<hosm::SmoothPI<V3>>>);
+static_assert(hosm::ChannelwiseLaw<Compensation>);
+static_assert(hosm::ChannelwiseLaw<hosm::paper::Eq14Law<V3>>);
+static_assert(hosm::ChannelwiseLaw<hosm::paper::Eq14Law<double>>);
+static_assert(hosm::ChannelwiseLaw<hosm::paper::Eq18Law<Eigen::Vector4f>>);
+static_assert(hosm::ChannelwiseLaw<hosm::paper::Eq19Law<V3>>);
+static_assert(hosm::paper::Eq14Law<V3>::channelwise);
+static_assert(!hosm::ChannelwiseLaw<GoodLaw>);
+static_assert(!hosm::ChannelwiseLaw<hosm::ContinuousFirstOrder<V3>>);
+static_assert(!hosm::ChannelwiseLaw<hosm::Deadbanded<hosm::ContinuousFirstOrder<V3>>>);
+static_assert(!hosm::LawSum<hosm::Linear<double>, GoodLaw>::channelwise);
+static_assert(!hosm::ChannelwiseLaw<hosm::LawSum<hosm::Linear<double>, GoodLaw>>);
+static_assert(hosm::ControlLaw<hosm::LawSum<hosm::Linear<double>, GoodLaw>>);
+static_assert(
+    !hosm::ChannelwiseLaw<hosm::LawSum<hosm::Linear<V3>, hosm::ContinuousFirstOrder<V3>>>);
+static_assert(hosm::ChannelwiseObserver<hosm::SuperTwistingObserver<V3>>);
+static_assert(hosm::ChannelwiseFilter<hosm::PaperFilterCascade<V3>>);
+static_assert(hosm::ChannelwiseFilter<hosm::SuperTwistingFilter<float>>);
+static_assert(hosm::ChannelwiseFilter<hosm::NonlinearManifoldFilter<V3>>);
+
+// ---------------------------------------------------------------------------------------------
 // Controller
 // ---------------------------------------------------------------------------------------------
 static_assert(hosm::Controller<hosm::SampledController<hosm::Linear<double>>>);
@@ -546,6 +575,9 @@ static_assert(!LoopComposes<hosm::SlidingVariablePlant<double>, LinearController
 // Not an integrator.
 static_assert(!LoopComposes<hosm::SlidingVariablePlant<double>, LinearController,
                             hosm::IdealActuator<double>, IntegratorWithoutOrder>);
+
+// An observer with the whole-signal interface only has no channel kernels.
+static_assert(!hosm::ChannelwiseObserver<GoodObserver>);
 
 }  // namespace hosm_static_test
 

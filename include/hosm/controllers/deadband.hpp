@@ -59,13 +59,26 @@ class Deadbanded {
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     term_.advance(shaped(s), u_applied);
   }
+  /// Channel i of `output` (ChannelwiseLaw, when the term is): the term's kernel on σ_db,i.
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
+    requires ChannelwiseLaw<Term>
+  {
+    return term_.output_channel(shaped(s), i);
+  }
+  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+    requires ChannelwiseLaw<Term>
+  {
+    term_.advance_channel(shaped(s), u_applied, i);
+  }
+
   void reset() { term_.reset(); }
 
   [[nodiscard]] const Term& term() const noexcept { return term_; }
   [[nodiscard]] const Deadband<scalar_type>& deadband() const noexcept { return deadband_; }
 
  private:
-  [[nodiscard]] Sample<signal_type> shaped(const Sample<signal_type>& s) const noexcept {
+  template <Signal W>
+  [[nodiscard]] Sample<W> shaped(const Sample<W>& s) const noexcept {
     return {s.index, s.time, deadband_(s.sigma), s.period};
   }
 

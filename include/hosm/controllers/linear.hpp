@@ -23,8 +23,16 @@ class Linear {
     return config::positive("Linear", "k", k);
   }
 
-  [[nodiscard]] V output(const Sample<V>& s) const noexcept { return V(-k_ * s.sigma); }
+  [[nodiscard]] V output(const Sample<V>& s) const noexcept {
+    return generate_channels<V>([&](int i) { return output_channel(channel_sample(s, i), i); });
+  }
   void advance(const Sample<V>&, const V&) noexcept {}
+
+  /// Channel i of `output` (ChannelwiseLaw).
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int) const noexcept {
+    return -k_ * s.sigma;
+  }
+  void advance_channel(const Sample<scalar_type>&, scalar_type, int) noexcept {}
   void reset() noexcept {}
 
   [[nodiscard]] scalar_type gain() const noexcept { return k_; }

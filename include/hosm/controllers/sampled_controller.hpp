@@ -10,6 +10,7 @@
 #include "hosm/core/signal.hpp"
 
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -76,30 +77,44 @@ class SampledController {
   }
 
   /// Phase 1: u_k from the prior state and σ_k. Never returns a non-finite value.
-  [[nodiscard]] signal_type output(const signal_type& sigma) noexcept {
+  [[nodiscard]] signal_type output(const signal_type& sigma) noexcept
+    requires std::floating_point<signal_type>
+  {
     faulted_ = !plausible(sigma);
     if (!faulted_) {
-      signal_type u = law_.output(current_sample(sigma));
+      const signal_type u = law_output(sigma);
       if (all_finite(u)) {
         overflowed_samples_ = 0;
         return u;
       }
-      faulted_ = true;
-      if (++overflowed_samples_ >= recovery_samples) {
-        law_.reset();
-        overflowed_samples_ = 0;
-        ++law_resets_;
-      }
+      non_finite_output();
     }
     ++faults_;
     return held_;
+  }
+  /// The same for a vector signal, written with one named result for every path so that
+  /// it is built in place (NRVO) rather than copied out (a whole-signal copy per sample).
+  [[nodiscard]] signal_type output(const signal_type& sigma) noexcept
+    requires(!std::floating_point<signal_type>)
+  {
+    faulted_ = !plausible(sigma);
+    signal_type u = faulted_ ? held_ : law_output(sigma);
+    if (!faulted_ && all_finite(u)) {
+      overflowed_samples_ = 0;
+      return u;
+    }
+    if (!faulted_) {
+      non_finite_output();
+      u = held_;
+    }
+    ++faults_;
+    return u;
   }
 
   /// Phase 2: advance every state with σ_k and the control really applied at sample k.
   void advance(const signal_type& sigma, const signal_type& u_applied) noexcept {
     if (!faulted_ && plausible(sigma) && all_finite(u_applied)) {
-      law_.advance(current_sample(sigma), u_applied);
-      held_ = u_applied;
+      advance_law_and_hold(sigma, u_applied);
     } else if (!faulted_) {
       ++faults_;
     }
@@ -138,13 +153,55 @@ class SampledController {
   [[nodiscard]] const Law& law() const noexcept { return law_; }
 
  private:
+  /// The law's output was non-finite on a finite σ: a fault, and after recovery_samples
+  /// of them in a row, the law's states are taken as overflowed and reset.
+  void non_finite_output() noexcept {
+    faulted_ = true;
+    if (++overflowed_samples_ >= recovery_samples) {
+      law_.reset();
+      overflowed_samples_ = 0;
+      ++law_resets_;
+    }
+  }
+
+  /// A vector law with channel kernels (ChannelwiseLaw) is run channel by channel straight
+  /// from σ's channels: the same arithmetic as `law_.output(current_sample(σ))`, without
+  /// building the whole-signal Sample (a copy of σ) first.
+  static constexpr bool by_channel =
+      ChannelwiseLaw<Law> && !std::floating_point<signal_type>;
+
+  [[nodiscard]] signal_type law_output(const signal_type& sigma) {
+    if constexpr (by_channel) {
+      const scalar_type t = time();
+      return generate_channels<signal_type>([&](int i) {
+        return law_.output_channel(Sample<scalar_type>{index_, t, channel(sigma, i), period_}, i);
+      });
+    } else {
+      return law_.output(current_sample(sigma));
+    }
+  }
+
+  /// The law's advance, and u_applied becomes the held control (channel by channel, in
+  /// the same pass, for a ChannelwiseLaw on a vector signal).
+  void advance_law_and_hold(const signal_type& sigma, const signal_type& u_applied) {
+    if constexpr (by_channel) {
+      const scalar_type t = time();
+      for_each_channel<signal_type>([&](int i) {
+        const scalar_type u_i = channel(u_applied, i);
+        law_.advance_channel(Sample<scalar_type>{index_, t, channel(sigma, i), period_}, u_i,
+                             i);
+        channel(held_, i) = u_i;
+      });
+    } else {
+      law_.advance(current_sample(sigma), u_applied);
+      held_ = u_applied;
+    }
+  }
+
   /// σ finite on every channel and within ±max_abs_sigma: one comparison per channel, since
   /// |σ_i| ≤ sigma_bound_ (≤ the largest finite value) is false for NaN and ±Inf as well.
   [[nodiscard]] bool plausible(const signal_type& sigma) const noexcept {
-    for (int i = 0; i < channels_of<signal_type>; ++i) {
-      if (!(std::fabs(channel(sigma, i)) <= sigma_bound_)) return false;
-    }
-    return true;
+    return max_abs_channel(sigma) <= sigma_bound_;
   }
 
   [[nodiscard]] Sample<signal_type> current_sample(const signal_type& sigma) const noexcept {

@@ -35,11 +35,23 @@ class SmoothPI {
   }
 
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return V(-alpha1_ * sig_half(s.sigma) - alpha0_ * integral_);
+    return generate_channels<V>([&](int i) { return output_channel(channel_sample(s, i), i); });
   }
-  void advance(const Sample<V>& s, const V&) noexcept {
-    integral_ += s.period * sig_third(s.sigma);
-    apply_clamp(clamp_, integral_);
+  void advance(const Sample<V>& s, const V& u_applied) noexcept {
+    for_each_channel<V>([&](int i) {
+      advance_channel(channel_sample(s, i), channel(u_applied, i), i);
+    });
+  }
+
+  /// Channel i of `output` (ChannelwiseLaw): −α1·sig(σ_i)^½ − α0·I_i.
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
+    return -alpha1_ * sig_half(s.sigma) - alpha0_ * channel(integral_, i);
+  }
+  /// Channel i of `advance`: I_i += T·sig(σ_i)^⅓, then the clamp.
+  void advance_channel(const Sample<scalar_type>& s, scalar_type, int i) noexcept {
+    scalar_type& integral = channel(integral_, i);
+    integral += s.period * sig_third(s.sigma);
+    apply_clamp(clamp_, integral);
   }
   void reset() noexcept { integral_ = zero_signal<V>(); }
 

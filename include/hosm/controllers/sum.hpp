@@ -6,6 +6,7 @@
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
+#include <concepts>
 #include <cstddef>
 #include <tuple>
 #include <type_traits>
@@ -34,18 +35,55 @@ class LawSum {
   explicit LawSum(First first, Rest... rest) : terms_(std::move(first), std::move(rest)...) {}
   explicit LawSum(std::tuple<First, Rest...> terms) : terms_(std::move(terms)) {}
 
+  /// True when every term has a channel kernel (ChannelwiseLaw): for a vector signal the
+  /// sum then runs channel by channel, every term's kernel for channel 0, then channel 1, …
+  /// (one pass over the channels rather than one per term; the same arithmetic, so the same
+  /// result bit for bit, since the channels are independent).
+  static constexpr bool channelwise = (ChannelwiseLaw<First> && ... && ChannelwiseLaw<Rest>);
+
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+    if constexpr (channelwise && !std::floating_point<signal_type>) {
+      return generate_channels<signal_type>(
+          [&](int i) { return output_channel(channel_sample(s, i), i); });
+    } else {
+      return std::apply(
+          [&s](auto& head, auto&... tail) {
+            signal_type u = head.output(s);
+            ((u += tail.output(s)), ...);
+            return u;
+          },
+          terms_);
+    }
+  }
+
+  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+    if constexpr (channelwise && !std::floating_point<signal_type>) {
+      for_each_channel<signal_type>([&](int i) {
+        advance_channel(channel_sample(s, i), channel(u_applied, i), i);
+      });
+    } else {
+      std::apply([&](auto&... term) { (term.advance(s, u_applied), ...); }, terms_);
+    }
+  }
+
+  /// Channel i of `output` (ChannelwiseLaw, when every term is): the terms' kernels added
+  /// left to right.
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
+    requires channelwise
+  {
     return std::apply(
-        [&s](auto& head, auto&... tail) {
-          signal_type u = head.output(s);
-          ((u += tail.output(s)), ...);
+        [&s, i](auto& head, auto&... tail) {
+          scalar_type u = head.output_channel(s, i);
+          ((u += tail.output_channel(s, i)), ...);
           return u;
         },
         terms_);
   }
-
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
-    std::apply([&](auto&... term) { (term.advance(s, u_applied), ...); }, terms_);
+  /// Channel i of `advance`: every term's kernel, in order, with the same applied u_i.
+  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+    requires channelwise
+  {
+    std::apply([&](auto&... term) { (term.advance_channel(s, u_applied, i), ...); }, terms_);
   }
 
   void reset() {

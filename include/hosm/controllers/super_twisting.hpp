@@ -34,11 +34,23 @@ class SuperTwisting {
   }
 
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return V(-rho1_ * sig_half(s.sigma) - rho0_ * w_);
+    return generate_channels<V>([&](int i) { return output_channel(channel_sample(s, i), i); });
   }
-  void advance(const Sample<V>& s, const V&) noexcept {
-    w_ += s.period * sign(s.sigma);
-    apply_clamp(clamp_, w_);
+  void advance(const Sample<V>& s, const V& u_applied) noexcept {
+    for_each_channel<V>([&](int i) {
+      advance_channel(channel_sample(s, i), channel(u_applied, i), i);
+    });
+  }
+
+  /// Channel i of `output` (ChannelwiseLaw): −ρ1·sig(σ_i)^½ − ρ0·w_i.
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
+    return -rho1_ * sig_half(s.sigma) - rho0_ * channel(w_, i);
+  }
+  /// Channel i of `advance`: w_i += T·sign(σ_i), then the clamp.
+  void advance_channel(const Sample<scalar_type>& s, scalar_type, int i) noexcept {
+    scalar_type& w = channel(w_, i);
+    w += s.period * sign(s.sigma);
+    apply_clamp(clamp_, w);
   }
   void reset() noexcept { w_ = zero_signal<V>(); }
 

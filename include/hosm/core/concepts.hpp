@@ -13,6 +13,9 @@
 /// | Integrator       | —                                                  | `I::step(rhs, t, x, h)` |
 /// | DisturbanceObserver | signal_type                                     | `o.estimate(sigma)`, `o.advance(sigma, u_applied, T)`, `o.reset()` |
 /// | Filter           | signal_type                                        | `f.output()`, `f.advance(input, T)`, `f.reset()` |
+/// | ChannelwiseLaw   | (a ControlLaw)                                     | `l.output_channel(channel_sample, i)`, `l.advance_channel(channel_sample, u_i, i)` |
+/// | ChannelwiseObserver | (a DisturbanceObserver)                         | `o.estimate_channel(sigma_i, i)`, `o.advance_channel(sigma_i, u_i, T, i)` |
+/// | ChannelwiseFilter | (a Filter)                                        | `f.output_channel(i)`, `f.advance_channel(input_i, T, i)` |
 ///
 /// The two-phase protocol of a discrete-time controller (paper-spec "Sampled-data loop"):
 ///  1. `u = c.output(sigma_k)` computes u_k from the current (prior) state and σ_k; it may
@@ -117,6 +120,38 @@ concept Filter = requires(F& f, const F& cf, const typename F::signal_type& v,
   { f.advance(v, T) } -> std::same_as<void>;
   { f.reset() } -> std::same_as<void>;
 };
+
+/// A ControlLaw that also exposes its per-channel kernel. Its channels are independent
+/// (the paper's m decoupled channels, Section II), and with cs = channel_sample(s, i):
+///   `law.output_channel(cs, i)` is channel i of `law.output(s)`, and
+///   `law.advance_channel(cs, u_i, i)` advances channel i's states as `law.advance(s, u)` does.
+/// `LawSum` uses it to run all of its terms one channel at a time, in one pass over the
+/// channels, instead of one pass per term, for vector signals.
+template <class L>
+concept ChannelwiseLaw =
+    ControlLaw<L> && requires(L& law, const Sample<scalar_of<typename L::signal_type>>& cs,
+                              scalar_of<typename L::signal_type> u, int i) {
+      { law.output_channel(cs, i) } -> std::same_as<scalar_of<typename L::signal_type>>;
+      { law.advance_channel(cs, u, i) } -> std::same_as<void>;
+    };
+
+/// A DisturbanceObserver with a per-channel kernel: `estimate_channel(σ_i, i)` is channel i of
+/// `estimate(σ)`, `advance_channel(σ_i, u_i, T, i)` advances channel i as `advance` does.
+template <class O>
+concept ChannelwiseObserver =
+    DisturbanceObserver<O> && requires(O& o, scalar_of<typename O::signal_type> x, int i) {
+      { o.estimate_channel(x, i) } -> std::same_as<scalar_of<typename O::signal_type>>;
+      { o.advance_channel(x, x, x, i) } -> std::same_as<void>;
+    };
+
+/// A Filter with a per-channel kernel: `output_channel(i)` is channel i of `output()`,
+/// `advance_channel(x_i, T, i)` advances channel i as `advance(x, T)` does.
+template <class F>
+concept ChannelwiseFilter =
+    Filter<F> && requires(F& f, const F& cf, scalar_of<typename F::signal_type> x, int i) {
+      { cf.output_channel(i) } -> std::same_as<scalar_of<typename F::signal_type>>;
+      { f.advance_channel(x, x, i) } -> std::same_as<void>;
+    };
 
 namespace detail {
 /// A right-hand side used only to probe the Integrator concept.

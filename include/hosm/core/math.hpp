@@ -8,13 +8,23 @@
 
 #include <cmath>
 #include <concepts>
+#include <type_traits>
 
 namespace hosm {
 
-/// sign(x) with sign(0) = 0 (paper-spec "Notation"). NaN maps to 0.
+/// sign(x) with sign(0) = 0 (paper-spec "Notation"). NaN maps to 0; the result is exactly
+/// +1, −1 or +0.
+///
+/// Written so that the only branch is "x ≠ 0" (almost always taken) and the ±1 comes from
+/// x's sign bit: in sliding mode the sign of an observer or filter error flips from
+/// sample to sample, which a branch on "x > 0" cannot predict once many channels are
+/// updated in turn.
 template <std::floating_point S>
 [[nodiscard]] constexpr S sign(S x) noexcept {
-  return x > S{0} ? S{1} : (x < S{0} ? S{-1} : S{0});
+  if (std::is_constant_evaluated()) {  // std::fabs and std::copysign are constexpr in C++23 only
+    return x > S{0} ? S{1} : (x < S{0} ? S{-1} : S{0});
+  }
+  return std::fabs(x) > S{0} ? std::copysign(S{1}, x) : S{0};
 }
 
 /// |x|^½ · sign(x), exact through `sqrt` (the term of eqs. 3, 4, 6, 7, 12–19).

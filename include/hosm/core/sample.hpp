@@ -20,4 +20,12 @@ struct Sample {
   scalar_type period{0};      ///< T [s]
 };
 
+/// Channel i of a sample: the same k, t_k and T with σ_k's channel i (the sample itself
+/// for a scalar signal). What a law's channel kernel (`output_channel`, `advance_channel`)
+/// sees; the channels of a signal are independent (paper, Section II).
+template <Signal V>
+[[nodiscard]] constexpr Sample<scalar_of<V>> channel_sample(const Sample<V>& s, int i) noexcept {
+  return {s.index, s.time, channel(s.sigma, i), s.period};
+}
+
 }  // namespace hosm

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <type_traits>
 
 namespace hosm {
@@ -69,16 +70,24 @@ template <Signal V>
   }
 }
 
+/// The largest |channel| of v, NaN when any channel is NaN. For a vector, one vectorised
+/// pass with no branch per channel.
+template <Signal V>
+[[nodiscard]] inline scalar_of<V> max_abs_channel(const V& v) noexcept {
+  if constexpr (std::floating_point<V>) {
+    return std::fabs(v);
+  } else {
+    return v.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>();
+  }
+}
+
 /// True when every channel is finite (no NaN, no ±Inf).
 template <Signal V>
 [[nodiscard]] inline bool all_finite(const V& v) noexcept {
   if constexpr (std::floating_point<V>) {
     return std::isfinite(v);
   } else {
-    for (int i = 0; i < V::RowsAtCompileTime; ++i) {
-      if (!std::isfinite(v[i])) return false;
-    }
-    return true;
+    return max_abs_channel(v) <= std::numeric_limits<scalar_of<V>>::max();
   }
 }
 
@@ -104,30 +113,60 @@ template <Signal V>
   }
 }
 
+// The vector forms below are separate overloads, not `if constexpr` branches of one
+// function: a `return` in a discarded branch stops GCC from constructing the named result
+// in place (NRVO), which for a 64-channel signal costs a 512-byte copy per call.
+
 /// Apply a scalar function channel by channel; evaluates into a concrete V (no expression
 /// templates escape, nothing allocates).
 template <Signal V, class F>
+  requires std::floating_point<V>
 [[nodiscard]] constexpr V map_channels(const V& v, F&& f) noexcept(noexcept(f(scalar_of<V>{}))) {
-  if constexpr (std::floating_point<V>) {
-    return f(v);
-  } else {
-    V out;
-    for (int i = 0; i < V::RowsAtCompileTime; ++i) out[i] = f(v[i]);
-    return out;
-  }
+  return f(v);
+}
+template <Signal V, class F>
+  requires(!std::floating_point<V>)
+[[nodiscard]] constexpr V map_channels(const V& v, F&& f) noexcept(noexcept(f(scalar_of<V>{}))) {
+  V out;
+  for (int i = 0; i < V::RowsAtCompileTime; ++i) out[i] = f(v[i]);
+  return out;
+}
+
+/// The signal whose channel i is f(i), i = 0 … channels_of<V> − 1 (f(0) for a scalar).
+/// How a channel kernel (a law's `output_channel`) builds a whole-signal value.
+template <Signal V, class F>
+  requires std::floating_point<V>
+[[nodiscard]] constexpr V generate_channels(F&& f) noexcept(noexcept(f(0))) {
+  return f(0);
+}
+template <Signal V, class F>
+  requires(!std::floating_point<V>)
+[[nodiscard]] constexpr V generate_channels(F&& f) noexcept(noexcept(f(0))) {
+  V out;
+  for (int i = 0; i < V::RowsAtCompileTime; ++i) out[i] = f(i);
+  return out;
+}
+
+/// Calls f(i) for every channel index i of V, in order (f(0) once for a scalar).
+template <Signal V, class F>
+constexpr void for_each_channel(F&& f) noexcept(noexcept(f(0))) {
+  for (int i = 0; i < channels_of<V>; ++i) f(i);
 }
 
 /// Apply a binary scalar function channel by channel.
 template <Signal V, class F>
+  requires std::floating_point<V>
 [[nodiscard]] constexpr V map_channels(const V& a, const V& b, F&& f) noexcept(
     noexcept(f(scalar_of<V>{}, scalar_of<V>{}))) {
-  if constexpr (std::floating_point<V>) {
-    return f(a, b);
-  } else {
-    V out;
-    for (int i = 0; i < V::RowsAtCompileTime; ++i) out[i] = f(a[i], b[i]);
-    return out;
-  }
+  return f(a, b);
+}
+template <Signal V, class F>
+  requires(!std::floating_point<V>)
+[[nodiscard]] constexpr V map_channels(const V& a, const V& b, F&& f) noexcept(
+    noexcept(f(scalar_of<V>{}, scalar_of<V>{}))) {
+  V out;
+  for (int i = 0; i < V::RowsAtCompileTime; ++i) out[i] = f(a[i], b[i]);
+  return out;
 }
 
 }  // namespace hosm

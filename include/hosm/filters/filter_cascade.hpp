@@ -33,6 +33,20 @@ class FilterCascade {
     first_.advance(input, T);
   }
 
+  /// Channel i of `output()` (ChannelwiseFilter, when both stages are).
+  [[nodiscard]] scalar_type output_channel(int i) const noexcept
+    requires(ChannelwiseFilter<First> && ChannelwiseFilter<Second>)
+  {
+    return second_.output_channel(i);
+  }
+  /// Channel i of `advance`, in the same order.
+  void advance_channel(scalar_type input, scalar_type T, int i) noexcept
+    requires(ChannelwiseFilter<First> && ChannelwiseFilter<Second>)
+  {
+    second_.advance_channel(first_.output_channel(i), T, i);
+    first_.advance_channel(input, T, i);
+  }
+
   void reset() noexcept {
     first_.reset();
     second_.reset();

@@ -43,13 +43,26 @@ class NonlinearManifoldFilter {
   [[nodiscard]] const V& output() const noexcept { return z1_; }
 
   void advance(const V& input, scalar_type T) noexcept {
-    const V d = V(input - z1_);
-    manifold_ = d + c_ * q_;
-    z1_ += T * (z2_ + k1_ * sig_half(manifold_));
-    z2_ += T * (k2_ * sign(manifold_));
-    apply_clamp(clamp_, z2_);
-    q_ += T * sig_two_thirds(d);
-    apply_clamp(clamp_, q_);
+    for_each_channel<V>([&](int i) { advance_channel(channel(input, i), T, i); });
+  }
+
+  /// Channel i of `output()` (ChannelwiseFilter).
+  [[nodiscard]] scalar_type output_channel(int i) const noexcept { return channel(z1_, i); }
+  /// Channel i of `advance`: d_i = x_i − z1_i, J_i = d_i + c·q_i,
+  /// z1_i += T·(z2_i + k1·sig(J_i)^½), z2_i += T·k2·sign(J_i), q_i += T·sig(d_i)^⅔,
+  /// with the clamp on z2_i and q_i.
+  void advance_channel(scalar_type input, scalar_type T, int i) noexcept {
+    scalar_type& z1 = channel(z1_, i);
+    scalar_type& z2 = channel(z2_, i);
+    scalar_type& q = channel(q_, i);
+    scalar_type& manifold = channel(manifold_, i);
+    const scalar_type d = input - z1;
+    manifold = d + c_ * q;
+    z1 += T * (z2 + k1_ * sig_half(manifold));
+    z2 += T * (k2_ * sign(manifold));
+    apply_clamp(clamp_, z2);
+    q += T * sig_two_thirds(d);
+    apply_clamp(clamp_, q);
   }
 
   void reset() noexcept {

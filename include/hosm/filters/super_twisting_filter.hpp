@@ -36,10 +36,20 @@ class SuperTwistingFilter {
   [[nodiscard]] const V& output() const noexcept { return z3_; }
 
   void advance(const V& input, scalar_type T) noexcept {
-    const V e = V(input - z3_);
-    z3_ += T * (lambda1_ * sig_half(e) + lambda0_ * w_);
-    w_ += T * sign(e);
-    apply_clamp(clamp_, w_);
+    for_each_channel<V>([&](int i) { advance_channel(channel(input, i), T, i); });
+  }
+
+  /// Channel i of `output()` (ChannelwiseFilter).
+  [[nodiscard]] scalar_type output_channel(int i) const noexcept { return channel(z3_, i); }
+  /// Channel i of `advance`: e_i = x_i − z3_i, z3_i += T·(λ1·sig(e_i)^½ + λ0·w_i),
+  /// w_i += T·sign(e_i), then the clamp.
+  void advance_channel(scalar_type input, scalar_type T, int i) noexcept {
+    scalar_type& z3 = channel(z3_, i);
+    scalar_type& w = channel(w_, i);
+    const scalar_type e = input - z3;
+    z3 += T * (lambda1_ * sig_half(e) + lambda0_ * w);
+    w += T * sign(e);
+    apply_clamp(clamp_, w);
   }
 
   void reset() noexcept {

@@ -41,16 +41,32 @@ class SuperTwistingObserver {
 
   /// f̂_k from the prior state and σ_k; cached for `advance` and for `estimate()`.
   [[nodiscard]] const V& estimate(const V& sigma) noexcept {
-    error_ = sigma - sigma_hat_;
-    f_hat_ = rho1_ * sig_half(error_) + rho0_ * w_;
+    for_each_channel<V>([&](int i) { (void)estimate_channel(channel(sigma, i), i); });
     return f_hat_;
   }
 
   /// Advance with σ_k and the control applied at sample k, after `estimate(σ_k)`.
-  void advance(const V&, const V& u_applied, scalar_type T) noexcept {
-    sigma_hat_ += T * (f_hat_ + u_applied);
-    w_ += T * sign(error_);
-    apply_clamp(clamp_, w_);
+  void advance(const V& sigma, const V& u_applied, scalar_type T) noexcept {
+    for_each_channel<V>([&](int i) {
+      advance_channel(channel(sigma, i), channel(u_applied, i), T, i);
+    });
+  }
+
+  /// Channel i of `estimate` (ChannelwiseObserver): e_i = σ_i − σ̂_i,
+  /// f̂_i = ρ1·sig(e_i)^½ + ρ0·w_i, both cached.
+  scalar_type estimate_channel(scalar_type sigma, int i) noexcept {
+    scalar_type& e = channel(error_, i);
+    scalar_type& f_hat = channel(f_hat_, i);
+    e = sigma - channel(sigma_hat_, i);
+    f_hat = rho1_ * sig_half(e) + rho0_ * channel(w_, i);
+    return f_hat;
+  }
+  /// Channel i of `advance`: σ̂_i += T·(f̂_i + u_i), w_i += T·sign(e_i), then the clamp.
+  void advance_channel(scalar_type, scalar_type u_applied, scalar_type T, int i) noexcept {
+    channel(sigma_hat_, i) += T * (channel(f_hat_, i) + u_applied);
+    scalar_type& w = channel(w_, i);
+    w += T * sign(channel(error_, i));
+    apply_clamp(clamp_, w);
   }
 
   void reset() noexcept {

@@ -32,6 +32,11 @@ class Deadband {
     return map_channels(sigma, [w](auto x) noexcept { return std::fabs(x) <= w ? decltype(x){0} : x; });
   }
 
+  /// The same on SIMD lanes (a channel kernel's lane value).
+  template <LaneType L>
+  [[nodiscard]] L operator()(const L& sigma) const noexcept {
+    return deadband_lanes(sigma, static_cast<lane_scalar<L>>(width_));
+  }
   [[nodiscard]] S width() const noexcept { return width_; }
 
  private:
@@ -60,13 +65,15 @@ class Deadbanded {
     term_.advance(shaped(s), u_applied);
   }
   /// Channel i of `output` (ChannelwiseLaw, when the term is): the term's kernel on σ_db,i.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
-    requires ChannelwiseLaw<Term>
+  template <ChannelValue L>
+  [[nodiscard]] L output_channel(const Sample<L>& s, int i)
+    requires LawKernel<Term, L>
   {
     return term_.output_channel(shaped(s), i);
   }
-  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
-    requires ChannelwiseLaw<Term>
+  template <ChannelValue L>
+  void advance_channel(const Sample<L>& s, L u_applied, int i)
+    requires LawKernel<Term, L>
   {
     term_.advance_channel(shaped(s), u_applied, i);
   }
@@ -77,7 +84,7 @@ class Deadbanded {
   [[nodiscard]] const Deadband<scalar_type>& deadband() const noexcept { return deadband_; }
 
  private:
-  template <Signal W>
+  template <class W>
   [[nodiscard]] Sample<W> shaped(const Sample<W>& s) const noexcept {
     return {s.index, s.time, deadband_(s.sigma), s.period};
   }

@@ -28,11 +28,13 @@ class Linear {
   }
   void advance(const Sample<V>&, const V&) noexcept {}
 
-  /// Channel i of `output` (ChannelwiseLaw).
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int) const noexcept {
-    return -k_ * s.sigma;
+  /// Channels i… of `output` (ChannelwiseLaw; L a scalar channel or Lanes).
+  template <ChannelValue L>
+  [[nodiscard]] L output_channel(const Sample<L>& s, int) const noexcept {
+    return L(-k_) * s.sigma;
   }
-  void advance_channel(const Sample<scalar_type>&, scalar_type, int) noexcept {}
+  template <ChannelValue L>
+  void advance_channel(const Sample<L>&, L, int) noexcept {}
   void reset() noexcept {}
 
   [[nodiscard]] scalar_type gain() const noexcept { return k_; }

@@ -6,6 +6,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/lanes.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -169,16 +170,26 @@ class SampledController {
   /// building the whole-signal Sample (a copy of σ) first.
   static constexpr bool by_channel =
       ChannelwiseLaw<Law> && !std::floating_point<signal_type>;
+  /// ... and lane_width channels at a time when the law's kernels run on SIMD lanes.
+  static constexpr bool by_lanes = by_channel && LaneLaw<Law>;
 
   [[nodiscard]] signal_type law_output(const signal_type& sigma) {
     if constexpr (by_channel) {
-      const scalar_type t = time();
-      return generate_channels<signal_type>([&](int i) {
-        return law_.output_channel(Sample<scalar_type>{index_, t, channel(sigma, i), period_}, i);
-      });
+      return channelwise_output(sigma);
     } else {
       return law_.output(current_sample(sigma));
     }
+  }
+
+  /// One pass over the channels (one named result: built in place).
+  [[nodiscard]] signal_type channelwise_output(const signal_type& sigma) {
+    signal_type u;
+    const scalar_type t = time();
+    for_each_lane_block<signal_type, by_lanes>([&]<class L>(int i) {
+      store_channels(
+          u, i, law_.output_channel(Sample<L>{index_, t, load_channels<L>(sigma, i), period_}, i));
+    });
+    return u;
   }
 
   /// The law's advance, and u_applied becomes the held control (channel by channel, in
@@ -186,11 +197,10 @@ class SampledController {
   void advance_law_and_hold(const signal_type& sigma, const signal_type& u_applied) {
     if constexpr (by_channel) {
       const scalar_type t = time();
-      for_each_channel<signal_type>([&](int i) {
-        const scalar_type u_i = channel(u_applied, i);
-        law_.advance_channel(Sample<scalar_type>{index_, t, channel(sigma, i), period_}, u_i,
-                             i);
-        channel(held_, i) = u_i;
+      for_each_lane_block<signal_type, by_lanes>([&]<class L>(int i) {
+        const L u_i = load_channels<L>(u_applied, i);
+        law_.advance_channel(Sample<L>{index_, t, load_channels<L>(sigma, i), period_}, u_i, i);
+        store_channels(held_, i, u_i);
       });
     } else {
       law_.advance(current_sample(sigma), u_applied);

@@ -43,15 +43,18 @@ class SmoothPI {
     });
   }
 
-  /// Channel i of `output` (ChannelwiseLaw): −α1·sig(σ_i)^½ − α0·I_i.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
-    return -alpha1_ * sig_half(s.sigma) - alpha0_ * channel(integral_, i);
+  /// Channels i… of `output` (ChannelwiseLaw; L a scalar channel or Lanes):
+  /// −α1·sig(σ_i)^½ − α0·I_i.
+  template <ChannelValue L>
+  [[nodiscard]] L output_channel(const Sample<L>& s, int i) const noexcept {
+    return L(-alpha1_) * sig_half(s.sigma) - L(alpha0_) * load_channels<L>(integral_, i);
   }
-  /// Channel i of `advance`: I_i += T·sig(σ_i)^⅓, then the clamp.
-  void advance_channel(const Sample<scalar_type>& s, scalar_type, int i) noexcept {
-    scalar_type& integral = channel(integral_, i);
-    integral += s.period * sig_third(s.sigma);
+  /// Channels i… of `advance`: I_i += T·sig(σ_i)^⅓, then the clamp.
+  template <ChannelValue L>
+  void advance_channel(const Sample<L>& s, L, int i) noexcept {
+    L integral = load_channels<L>(integral_, i) + L(s.period) * sig_third(s.sigma);
     apply_clamp(clamp_, integral);
+    store_channels(integral_, i, integral);
   }
   void reset() noexcept { integral_ = zero_signal<V>(); }
 

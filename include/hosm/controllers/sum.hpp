@@ -3,6 +3,7 @@
 /// Composition of control laws: the terms of eqs. (11), (14), (18), (19) added at compile time.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/lanes.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -40,11 +41,15 @@ class LawSum {
   /// (one pass over the channels rather than one per term; the same arithmetic, so the same
   /// result bit for bit, since the channels are independent).
   static constexpr bool channelwise = (ChannelwiseLaw<First> && ... && ChannelwiseLaw<Rest>);
+  /// True when, besides, every term's kernels run on SIMD lanes (`Lanes`): the pass then
+  /// steps lane_width channels at a time.
+  static constexpr bool lanes = channelwise && (lane_width<scalar_type> > 1) &&
+                                (LawKernel<First, widest_lane<scalar_type>> && ... &&
+                                 LawKernel<Rest, widest_lane<scalar_type>>);
 
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
-      return generate_channels<signal_type>(
-          [&](int i) { return output_channel(channel_sample(s, i), i); });
+      return fused_output(s);
     } else {
       return std::apply(
           [&s](auto& head, auto&... tail) {
@@ -58,30 +63,32 @@ class LawSum {
 
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
-      for_each_channel<signal_type>([&](int i) {
-        advance_channel(channel_sample(s, i), channel(u_applied, i), i);
+      for_each_lane_block<signal_type, lanes>([&]<class L>(int i) {
+        advance_channel(lane_sample<L>(s, i), load_channels<L>(u_applied, i), i);
       });
     } else {
       std::apply([&](auto&... term) { (term.advance(s, u_applied), ...); }, terms_);
     }
   }
 
-  /// Channel i of `output` (ChannelwiseLaw, when every term is): the terms' kernels added
-  /// left to right.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
-    requires channelwise
+  /// Channels i… of `output` (a LawKernel for L when every term is): the terms' kernels
+  /// added left to right.
+  template <ChannelValue L>
+  [[nodiscard]] L output_channel(const Sample<L>& s, int i)
+    requires(LawKernel<First, L> && ... && LawKernel<Rest, L>)
   {
     return std::apply(
         [&s, i](auto& head, auto&... tail) {
-          scalar_type u = head.output_channel(s, i);
+          L u = head.output_channel(s, i);
           ((u += tail.output_channel(s, i)), ...);
           return u;
         },
         terms_);
   }
-  /// Channel i of `advance`: every term's kernel, in order, with the same applied u_i.
-  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
-    requires channelwise
+  /// Channels i… of `advance`: every term's kernel, in order, with the same applied u_i.
+  template <ChannelValue L>
+  void advance_channel(const Sample<L>& s, L u_applied, int i)
+    requires(LawKernel<First, L> && ... && LawKernel<Rest, L>)
   {
     std::apply([&](auto&... term) { (term.advance_channel(s, u_applied, i), ...); }, terms_);
   }
@@ -98,6 +105,15 @@ class LawSum {
   [[nodiscard]] const std::tuple<First, Rest...>& terms() const noexcept { return terms_; }
 
  private:
+  /// The fused pass over the channels (one named result: built in place).
+  [[nodiscard]] signal_type fused_output(const Sample<signal_type>& s) {
+    signal_type u;
+    for_each_lane_block<signal_type, lanes>([&]<class L>(int i) {
+      store_channels(u, i, output_channel(lane_sample<L>(s, i), i));
+    });
+    return u;
+  }
+
   std::tuple<First, Rest...> terms_;
 };
 

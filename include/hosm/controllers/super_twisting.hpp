@@ -42,15 +42,18 @@ class SuperTwisting {
     });
   }
 
-  /// Channel i of `output` (ChannelwiseLaw): −ρ1·sig(σ_i)^½ − ρ0·w_i.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
-    return -rho1_ * sig_half(s.sigma) - rho0_ * channel(w_, i);
+  /// Channels i… of `output` (ChannelwiseLaw; L a scalar channel or Lanes):
+  /// −ρ1·sig(σ_i)^½ − ρ0·w_i.
+  template <ChannelValue L>
+  [[nodiscard]] L output_channel(const Sample<L>& s, int i) const noexcept {
+    return L(-rho1_) * sig_half(s.sigma) - L(rho0_) * load_channels<L>(w_, i);
   }
-  /// Channel i of `advance`: w_i += T·sign(σ_i), then the clamp.
-  void advance_channel(const Sample<scalar_type>& s, scalar_type, int i) noexcept {
-    scalar_type& w = channel(w_, i);
-    w += s.period * sign(s.sigma);
+  /// Channels i… of `advance`: w_i += T·sign(σ_i), then the clamp.
+  template <ChannelValue L>
+  void advance_channel(const Sample<L>& s, L, int i) noexcept {
+    L w = load_channels<L>(w_, i) + L(s.period) * sign(s.sigma);
     apply_clamp(clamp_, w);
+    store_channels(w_, i, w);
   }
   void reset() noexcept { w_ = zero_signal<V>(); }
 

@@ -15,7 +15,7 @@
 /// | Filter           | signal_type                                        | `f.output()`, `f.advance(input, T)`, `f.reset()` |
 /// | ChannelwiseLaw   | (a ControlLaw)                                     | `l.output_channel(channel_sample, i)`, `l.advance_channel(channel_sample, u_i, i)` |
 /// | ChannelwiseObserver | (a DisturbanceObserver)                         | `o.estimate_channel(sigma_i, i)`, `o.advance_channel(sigma_i, u_i, T, i)` |
-/// | ChannelwiseFilter | (a Filter)                                        | `f.output_channel(i)`, `f.advance_channel(input_i, T, i)` |
+/// | ChannelwiseFilter | (a Filter)                                        | `f.output_channel<L>(i)`, `f.advance_channel(input_i, T, i)` |
 ///
 /// The two-phase protocol of a discrete-time controller (paper-spec "Sampled-data loop"):
 ///  1. `u = c.output(sigma_k)` computes u_k from the current (prior) state and σ_k; it may
@@ -24,6 +24,7 @@
 ///     the control that was really applied (after any saturation or rate limit the caller put
 ///     between the two calls), so that a disturbance observer sees the true input.
 
+#include "hosm/core/lanes.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -121,37 +122,54 @@ concept Filter = requires(F& f, const F& cf, const typename F::signal_type& v,
   { f.reset() } -> std::same_as<void>;
 };
 
-/// A ControlLaw that also exposes its per-channel kernel. Its channels are independent
-/// (the paper's m decoupled channels, Section II), and with cs = channel_sample(s, i):
-///   `law.output_channel(cs, i)` is channel i of `law.output(s)`, and
-///   `law.advance_channel(cs, u_i, i)` advances channel i's states as `law.advance(s, u)` does.
-/// `LawSum` uses it to run all of its terms one channel at a time, in one pass over the
-/// channels, instead of one pass per term, for vector signals.
-template <class L>
-concept ChannelwiseLaw =
-    ControlLaw<L> && requires(L& law, const Sample<scalar_of<typename L::signal_type>>& cs,
-                              scalar_of<typename L::signal_type> u, int i) {
-      { law.output_channel(cs, i) } -> std::same_as<scalar_of<typename L::signal_type>>;
-      { law.advance_channel(cs, u, i) } -> std::same_as<void>;
-    };
+/// Law `Law` has channel kernels for the lane value L (a scalar channel, or `Lanes` of
+/// several channels): with cs the sample of those channels (`channel_sample`/`lane_sample`),
+/// `law.output_channel(cs, i)` is channels i… of `law.output(s)`, and
+/// `law.advance_channel(cs, u_i, i)` advances those channels' states as `law.advance(s, u)`
+/// does. Kernels are member templates on L.
+template <class Law, class L>
+concept LawKernel = requires(Law& law, const Sample<L>& cs, L u, int i) {
+  { law.output_channel(cs, i) } -> std::same_as<L>;
+  { law.advance_channel(cs, u, i) } -> std::same_as<void>;
+};
 
-/// A DisturbanceObserver with a per-channel kernel: `estimate_channel(σ_i, i)` is channel i of
-/// `estimate(σ)`, `advance_channel(σ_i, u_i, T, i)` advances channel i as `advance` does.
+/// Observer `O` has channel kernels for L: `estimate_channel(σ_i, i)` is channels i… of
+/// `estimate(σ)`, `advance_channel(σ_i, u_i, T, i)` advances them as `advance` does.
+template <class O, class L>
+concept ObserverKernel = requires(O& o, L x, lane_scalar<L> T, int i) {
+  { o.estimate_channel(x, i) } -> std::same_as<L>;
+  { o.advance_channel(x, x, T, i) } -> std::same_as<void>;
+};
+
+/// Filter `F` has channel kernels for L: `output_channel<L>(i)` is channels i… of
+/// `output()`, `advance_channel(x_i, T, i)` advances them as `advance(x, T)` does.
+template <class F, class L>
+concept FilterKernel = requires(F& f, const F& cf, L x, lane_scalar<L> T, int i) {
+  { cf.template output_channel<L>(i) } -> std::same_as<L>;
+  { f.advance_channel(x, T, i) } -> std::same_as<void>;
+};
+
+/// A ControlLaw that also exposes its per-channel kernel (LawKernel for its scalar). Its
+/// channels are independent (the paper's m decoupled channels, Section II). `LawSum` and
+/// `SampledController` use the kernels to run all the terms of a vector law one channel
+/// (or one block of SIMD lanes, `Lanes`) at a time, in one pass over the channels.
+template <class L>
+concept ChannelwiseLaw = ControlLaw<L> && LawKernel<L, scalar_of<typename L::signal_type>>;
+
+/// A DisturbanceObserver with a per-channel kernel (ObserverKernel for its scalar).
 template <class O>
 concept ChannelwiseObserver =
-    DisturbanceObserver<O> && requires(O& o, scalar_of<typename O::signal_type> x, int i) {
-      { o.estimate_channel(x, i) } -> std::same_as<scalar_of<typename O::signal_type>>;
-      { o.advance_channel(x, x, x, i) } -> std::same_as<void>;
-    };
+    DisturbanceObserver<O> && ObserverKernel<O, scalar_of<typename O::signal_type>>;
 
-/// A Filter with a per-channel kernel: `output_channel(i)` is channel i of `output()`,
-/// `advance_channel(x_i, T, i)` advances channel i as `advance(x, T)` does.
+/// A Filter with a per-channel kernel (FilterKernel for its scalar).
 template <class F>
-concept ChannelwiseFilter =
-    Filter<F> && requires(F& f, const F& cf, scalar_of<typename F::signal_type> x, int i) {
-      { cf.output_channel(i) } -> std::same_as<scalar_of<typename F::signal_type>>;
-      { f.advance_channel(x, x, i) } -> std::same_as<void>;
-    };
+concept ChannelwiseFilter = Filter<F> && FilterKernel<F, scalar_of<typename F::signal_type>>;
+
+/// A ChannelwiseLaw whose kernels also run on SIMD lanes of its scalar (and lanes exist).
+template <class L>
+concept LaneLaw = ChannelwiseLaw<L> &&
+                  (lane_width<scalar_of<typename L::signal_type>> > 1) &&
+                  LawKernel<L, widest_lane<scalar_of<typename L::signal_type>>>;
 
 namespace detail {
 /// A right-hand side used only to probe the Integrator concept.

@@ -4,6 +4,7 @@
 /// (the ∫…dτ of eqs. 6, 7, 12, 15, 16).
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/lanes.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -13,7 +14,7 @@ namespace hosm {
 
 /// The default: integral states are not limited (the paper's laws exactly). Costs nothing.
 struct NoIntegralClamp {
-  template <Signal V>
+  template <class V>
   [[nodiscard]] constexpr const V& operator()(const V& integral) const noexcept {
     return integral;
   }
@@ -31,6 +32,12 @@ struct IntegralClamp {
     return clamp_channels(integral, -static_cast<scalar_of<V>>(limit),
                           static_cast<scalar_of<V>>(limit));
   }
+  /// The same on SIMD lanes (a channel kernel's lane value).
+  template <LaneType L>
+  [[nodiscard]] L operator()(const L& integral) const noexcept {
+    using T = lane_scalar<L>;
+    return clamp_lanes(integral, -static_cast<T>(limit), static_cast<T>(limit));
+  }
   [[nodiscard]] ConfigStatus check() const noexcept {
     return config::positive("IntegralClamp", "limit", limit);
   }
@@ -42,7 +49,8 @@ IntegralClamp(S) -> IntegralClamp<S>;
 /// Applies an anti-windup policy to an integral state in place, after its update. With the
 /// default NoIntegralClamp this is nothing at all: no temporary and no copy, which
 /// `x = clamp(V(x + ...))` would cost for an Eigen state (a full-vector copy per state).
-template <class Clamp, Signal V>
+template <class Clamp, class V>
+  requires(Signal<V> || LaneType<V>)
 constexpr void apply_clamp(const Clamp& clamp, V& integral) noexcept(noexcept(clamp(integral))) {
   if constexpr (!std::same_as<Clamp, NoIntegralClamp>) integral = clamp(integral);
 }

@@ -54,19 +54,24 @@ class SuperTwistingObserver {
 
   /// Channel i of `estimate` (ChannelwiseObserver): e_i = σ_i − σ̂_i,
   /// f̂_i = ρ1·sig(e_i)^½ + ρ0·w_i, both cached.
-  scalar_type estimate_channel(scalar_type sigma, int i) noexcept {
-    scalar_type& e = channel(error_, i);
-    scalar_type& f_hat = channel(f_hat_, i);
-    e = sigma - channel(sigma_hat_, i);
-    f_hat = rho1_ * sig_half(e) + rho0_ * channel(w_, i);
+  /// (L a scalar channel or Lanes.)
+  template <ChannelValue L>
+  L estimate_channel(L sigma, int i) noexcept {
+    const L e = sigma - load_channels<L>(sigma_hat_, i);
+    const L f_hat = L(rho1_) * sig_half(e) + L(rho0_) * load_channels<L>(w_, i);
+    store_channels(error_, i, e);
+    store_channels(f_hat_, i, f_hat);
     return f_hat;
   }
-  /// Channel i of `advance`: σ̂_i += T·(f̂_i + u_i), w_i += T·sign(e_i), then the clamp.
-  void advance_channel(scalar_type, scalar_type u_applied, scalar_type T, int i) noexcept {
-    channel(sigma_hat_, i) += T * (channel(f_hat_, i) + u_applied);
-    scalar_type& w = channel(w_, i);
-    w += T * sign(channel(error_, i));
+  /// Channels i… of `advance`: σ̂_i += T·(f̂_i + u_i), w_i += T·sign(e_i), then the clamp.
+  template <ChannelValue L>
+  void advance_channel(L, L u_applied, scalar_type T, int i) noexcept {
+    store_channels(sigma_hat_, i,
+                   load_channels<L>(sigma_hat_, i) +
+                       L(T) * (load_channels<L>(f_hat_, i) + u_applied));
+    L w = load_channels<L>(w_, i) + L(T) * sign(load_channels<L>(error_, i));
     apply_clamp(clamp_, w);
+    store_channels(w_, i, w);
   }
 
   void reset() noexcept {

@@ -15,7 +15,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -33,11 +32,12 @@ std::vector<S> lane_values() {
   return v;
 }
 
-/// Same bits, or both NaN (a NaN's payload is not part of the contract).
+/// Same value and same sign bit (so +0 and −0 differ), or both NaN (a NaN's payload is not
+/// part of the contract).
 template <class S>
 bool same(S a, S b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::memcmp(&a, &b, sizeof(S)) == 0;
+  return a == b && std::signbit(a) == std::signbit(b);
 }
 
 /// Runs op on lanes over every window of the value table and compares with ref per lane.

@@ -208,8 +208,9 @@ class SampledController {
     }
   }
 
-  /// σ finite on every channel and within ±max_abs_sigma: one comparison per channel, since
-  /// |σ_i| ≤ sigma_bound_ (≤ the largest finite value) is false for NaN and ±Inf as well.
+  /// σ finite on every channel and within ±max_abs_sigma: one comparison of the largest
+  /// |σ_i| (a vectorised, NaN-propagating reduction for a vector), since x ≤ sigma_bound_
+  /// (≤ the largest finite value) is false for NaN and ±Inf as well.
   [[nodiscard]] bool plausible(const signal_type& sigma) const noexcept {
     return max_abs_channel(sigma) <= sigma_bound_;
   }

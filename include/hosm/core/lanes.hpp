@@ -10,7 +10,9 @@
 /// operation, and the law tests check whole controllers).
 ///
 /// Lanes exist where SSE2 does (every x86-64 compiler): 2 doubles or 4 floats. Elsewhere,
-/// or with HOSM_NO_SIMD defined, `lane_width<S>` is 1 and the kernels run channel by channel.
+/// or with HOSM_NO_SIMD defined, `lane_width<S>` is 1 and the kernels run channel by channel
+/// (with the same results). Define HOSM_NO_SIMD for every translation unit of a program or
+/// for none: the two settings give different definitions of the same inline entities.
 
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"

@@ -24,7 +24,7 @@ class Linear {
   }
 
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return generate_channels<V>([&](int i) { return output_channel(channel_sample(s, i), i); });
+    return output_by_channel(*this, s);
   }
   void advance(const Sample<V>&, const V&) noexcept {}
 

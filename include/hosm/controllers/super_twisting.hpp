@@ -34,12 +34,10 @@ class SuperTwisting {
   }
 
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return generate_channels<V>([&](int i) { return output_channel(channel_sample(s, i), i); });
+    return output_by_channel(*this, s);
   }
   void advance(const Sample<V>& s, const V& u_applied) noexcept {
-    for_each_channel<V>([&](int i) {
-      advance_channel(channel_sample(s, i), channel(u_applied, i), i);
-    });
+    advance_by_channel(*this, s, u_applied);
   }
 
   /// Channels i… of `output` (ChannelwiseLaw; L a scalar channel or Lanes):

@@ -56,4 +56,20 @@ template <ChannelValue L, Signal V>
   return {s.index, s.time, load_channels<L>(s.sigma, i), s.period};
 }
 
+/// The whole-signal `output` of a law from its channel kernel, channel by channel: what a
+/// ChannelwiseLaw's own `output(s)` is (`return output_by_channel(*this, s);`).
+template <class Law, Signal V>
+[[nodiscard]] V output_by_channel(Law& law, const Sample<V>& s) noexcept(
+    noexcept(law.output_channel(channel_sample(s, 0), 0))) {
+  return generate_channels<V>([&](int i) { return law.output_channel(channel_sample(s, i), i); });
+}
+
+/// The whole-signal `advance` of a law from its channel kernel, channel by channel.
+template <class Law, Signal V>
+void advance_by_channel(Law& law, const Sample<V>& s, const V& u_applied) noexcept(
+    noexcept(law.advance_channel(channel_sample(s, 0), channel(u_applied, 0), 0))) {
+  for_each_channel<V>(
+      [&](int i) { law.advance_channel(channel_sample(s, i), channel(u_applied, i), i); });
+}
+
 }  // namespace hosm

@@ -1,0 +1,144 @@
+#!/usr/bin/env bash
+# Installs what hosm needs on Debian 12 (bookworm) or Ubuntu 24.04 (noble), through apt-get
+# and pip, from the sources this machine already has configured. The one list of packages:
+# the README's two commands and .ci/run all call this script.
+#
+#   cmake/install-dependencies.sh            build, tests, examples, figures, benchmarks
+#   cmake/install-dependencies.sh --all      also clang/clang-tidy (lint, fuzz), the ARM
+#                                            cross toolchains and QEMU, Doxygen, Python
+#                                            bindings' build dependencies (what .ci/run uses)
+#   cmake/install-dependencies.sh --list     print the package list and exit
+#
+# Idempotent: when every package is present it installs nothing and prints one line.
+# Catch2 v3 on Debian 12 comes from bookworm-backports. If that suite is not configured, the
+# script adds it with the URI of the machine's own Debian source (deb822 .sources or one-line
+# .list), so no mirror host is ever written by this repository.
+# Run as root, or as a user who can use sudo. Otherwise it prints one line and exits 1,
+# having changed nothing.
+set -euo pipefail
+
+group="base"
+list_only=0
+for arg in "$@"; do
+  case "$arg" in
+    --all) group="all" ;;
+    --list) list_only=1 ;;
+    -h | --help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-dependencies.sh: unknown option '$arg' (use --all, --list or --help)" >&2; exit 2 ;;
+  esac
+done
+
+# --- what hosm needs -------------------------------------------------------------------------
+base_packages=(cmake ninja-build g++ libeigen3-dev libbenchmark-dev python3-matplotlib catch2)
+all_packages=(clang clang-tidy libclang-rt-14-dev
+  g++-aarch64-linux-gnu qemu-user
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  binutils-arm-none-eabi qemu-system-arm
+  doxygen python3-dev python3-venv python3-pip)
+
+packages=("${base_packages[@]}")
+if [[ "$group" == all ]]; then
+  packages+=("${all_packages[@]}")
+fi
+
+if [[ -r /etc/os-release ]]; then
+  # shellcheck disable=SC1091
+  . /etc/os-release
+fi
+codename="${VERSION_CODENAME:-}"
+distro="${ID:-}"
+
+if [[ "$list_only" == 1 ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
+
+# --- what is missing -------------------------------------------------------------------------
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+# Catch2 from a Debian 12 machine must be v3 (bookworm itself has v2).
+catch2_ok() {
+  local v
+  v="$(dpkg-query -W -f='${Version}' "$1" 2>/dev/null || true)"
+  [[ -n "$v" ]] && dpkg --compare-versions "$v" ge 3
+}
+
+missing=()
+for p in "${packages[@]}"; do
+  if [[ "$p" == catch2 ]]; then catch2_ok catch2 || missing+=("$p")
+  else installed "$p" || missing+=("$p"); fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "hosm dependencies: all ${#packages[@]} packages are present ($group); nothing to install"
+  exit 0
+fi
+
+# --- who may install -------------------------------------------------------------------------
+if [[ "$(id -u)" -eq 0 ]]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+  as_root=(sudo)
+elif command -v sudo >/dev/null 2>&1 && [[ -t 0 ]]; then
+  as_root=(sudo) # sudo will ask for the password
+else
+  echo "install-dependencies.sh: missing ${missing[*]}; run it as root (sudo $0 $*) to install them" >&2
+  exit 1
+fi
+
+echo "hosm dependencies: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt_get() { "${as_root[@]}" apt-get "$@"; }
+
+# --- bookworm-backports, from the machine's own Debian source --------------------------------
+needs_backports=0
+if [[ "$distro" == debian && "$codename" == bookworm ]]; then
+  for p in "${missing[@]}"; do [[ "$p" == catch2* ]] && needs_backports=1; done
+fi
+
+debian_uri() {
+  # The URI of a configured source that serves the bookworm suite: deb822 first, then .list.
+  local f
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [[ -r "$f" ]] || continue
+    awk '
+      function flush() { if (uri != "" && suite && enabled) { print uri; exit } uri = ""; suite = 0; enabled = 1 }
+      BEGIN { enabled = 1 }
+      /^[[:space:]]*$/ { flush(); next }
+      tolower($1) == "uris:" { uri = $2 }
+      tolower($1) == "suites:" { for (i = 2; i <= NF; i++) if ($i == "bookworm") suite = 1 }
+      tolower($1) == "enabled:" && tolower($2) == "no" { enabled = 0 }
+      END { flush() }
+    ' "$f" | head -n1
+  done | head -n1
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [[ -r "$f" ]] || continue
+    awk '$1 == "deb" { i = 2; if ($2 ~ /^\[/) { while ($i !~ /\]$/) i++; i++ } if ($(i + 1) == "bookworm") { print $i; exit } }' "$f"
+  done | head -n1
+}
+
+backports_configured() { apt-cache policy 2>/dev/null | grep -Eq '(^|[ ,])(a|n)=bookworm-backports(,|$)'; }
+
+apt_get update -qq
+if [[ "$needs_backports" == 1 ]] && ! backports_configured; then
+  uri="$(debian_uri | head -n1)"
+  if [[ -z "$uri" ]]; then
+    echo "install-dependencies.sh: no configured Debian source serves 'bookworm'; add bookworm-backports to apt's sources and run again" >&2
+    exit 1
+  fi
+  echo "hosm dependencies: enabling bookworm-backports from the configured source $uri"
+  printf 'Types: deb\nURIs: %s\nSuites: bookworm-backports\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' "$uri" |
+    "${as_root[@]}" tee /etc/apt/sources.list.d/hosm-bookworm-backports.sources >/dev/null
+  apt_get update -qq
+fi
+
+plain=() backported=()
+for p in "${missing[@]}"; do
+  if [[ "$needs_backports" == 1 && "$p" == catch2* ]]; then backported+=("$p"); else plain+=("$p"); fi
+done
+if [[ ${#plain[@]} -gt 0 ]]; then
+  apt_get install -y -qq --no-install-recommends "${plain[@]}"
+fi
+if [[ ${#backported[@]} -gt 0 ]]; then
+  apt_get install -y -qq --no-install-recommends -t bookworm-backports "${backported[@]}"
+fi
+echo "hosm dependencies: installed ${missing[*]}"

@@ -41,9 +41,12 @@ if [[ "$group" == all ]]; then
   packages+=("${all_packages[@]}")
 fi
 
-if [[ -r /etc/os-release ]]; then
-  # shellcheck disable=SC1091
-  . /etc/os-release
+# HOSM_OS_RELEASE and HOSM_APT_ETC exist for the script's own test (tests/cmake/).
+os_release="${HOSM_OS_RELEASE:-/etc/os-release}"
+apt_etc="${HOSM_APT_ETC:-/etc/apt}"
+if [[ -r "$os_release" ]]; then
+  # shellcheck disable=SC1090
+  . "$os_release"
 fi
 codename="${VERSION_CODENAME:-}"
 distro="${ID:-}"
@@ -98,7 +101,7 @@ fi
 debian_uri() {
   # The URI of a configured source that serves the bookworm suite: deb822 first, then .list.
   local f
-  for f in /etc/apt/sources.list.d/*.sources; do
+  for f in "$apt_etc"/sources.list.d/*.sources; do
     [[ -r "$f" ]] || continue
     awk '
       function flush() { if (uri != "" && suite && enabled) { print uri; exit } uri = ""; suite = 0; enabled = 1 }
@@ -110,7 +113,7 @@ debian_uri() {
       END { flush() }
     ' "$f" | head -n1
   done | head -n1
-  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+  for f in "$apt_etc"/sources.list "$apt_etc"/sources.list.d/*.list; do
     [[ -r "$f" ]] || continue
     awk '$1 == "deb" { i = 2; if ($2 ~ /^\[/) { while ($i !~ /\]$/) i++; i++ } if ($(i + 1) == "bookworm") { print $i; exit } }' "$f"
   done | head -n1
@@ -127,7 +130,7 @@ if [[ "$needs_backports" == 1 ]] && ! backports_configured; then
   fi
   echo "hosm dependencies: enabling bookworm-backports from the configured source $uri"
   printf 'Types: deb\nURIs: %s\nSuites: bookworm-backports\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' "$uri" |
-    "${as_root[@]}" tee /etc/apt/sources.list.d/hosm-bookworm-backports.sources >/dev/null
+    "${as_root[@]}" tee "$apt_etc"/sources.list.d/hosm-bookworm-backports.sources >/dev/null
   apt_get update -qq
 fi
 

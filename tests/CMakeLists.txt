@@ -14,6 +14,7 @@
 #                              build. No main(), no ctest.
 #   tests/consumer/            outside-consumer project, run as the ctests
 #                              consumer_find_package and consumer_add_subdirectory.
+#   tests/cmake/               test of cmake/install-dependencies.sh (ctest install_dependencies).
 #   tests/fuzz/, tests/noexcept/
 #                              special builds, skipped by the test_*.cpp glob;
 #                              each is added with add_subdirectory() as soon as it
@@ -173,6 +174,17 @@ foreach(mode IN LISTS hosm_consumer_modes)
     LABELS consumer
     TIMEOUT 600)
 endforeach()
+
+# --- the dependency script cmake/install-dependencies.sh, run against stub system commands
+# (tests/cmake/test_install_dependencies.sh): idempotence, refusal without root or sudo,
+# bookworm-backports taken from the machine's own configured source.
+find_program(HOSM_BASH bash)
+if(HOSM_BASH)
+  add_test(NAME install_dependencies
+    COMMAND "${HOSM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/test_install_dependencies.sh"
+      "${PROJECT_SOURCE_DIR}/cmake/install-dependencies.sh")
+  set_tests_properties(install_dependencies PROPERTIES LABELS cmake TIMEOUT 60)
+endif()
 
 # --- special test directories: added once they have a CMakeLists.txt.
 # (GLOB CONFIGURE_DEPENDS so that creating the file triggers a re-configure.)

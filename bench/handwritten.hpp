@@ -8,7 +8,7 @@
 /// so the results agree bit for bit and the time ratio library/handwritten measures only
 /// what hosm's compile-time composition costs.
 ///
-/// Order per sample (paper-spec "Sampled-data loop"):
+/// Order per sample (docs/equations.md#order-of-operations):
 ///  output:  e = σ − σ̂;  f̂ = 3·sig(e)^½ + 4·w;  u = −10σ + (−0.05·sig(σ)^½ − 5·I) + (−z1)
 ///  advance: I += T·sig(σ)^⅓;
 ///           filter stage 1 (mid = z3):  z3 += T·(1.5·sig(f̂ − z3)^½ + 2·w3),  w3 += T·sign(·);

@@ -10,7 +10,7 @@
 // initial condition" (Section VII): on this plant f = e^σ − 1 + sin t reaches 2.7 at σ = 1, so
 // without it the discontinuous laws with ρ = 2 let σ escape before they act.
 //
-// Measures (paper-spec "Measures", hosm/analysis): accuracy = max|σ| over t ∈ [tf/2, tf];
+// Measures (docs/equations.md#measures, hosm/analysis): accuracy = max|σ| over t ∈ [tf/2, tf];
 // hf = fraction of the spectral energy of u̇ = (u[k+1] − u[k])/T above 50 Hz over the second
 // half; mean|Δu̇| = mean |u̇[k+1] − u̇[k]| over the second half; reaching time = first t after
 // which |σ| ≤ 2·accuracy for good (each law's own band); ns/update = one controller

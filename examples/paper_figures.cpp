@@ -6,7 +6,7 @@
 // Runs the four scenarios of the paper (smooth, smooth_actuator, super_twisting,
 // super_twisting_actuator; default all) with the paper's settings unless told otherwise, and
 // writes into DIR (default ./paper-output):
-//   metrics.csv             one row per scenario: the measures of paper-spec "Measures";
+//   metrics.csv             one row per scenario: the measures of docs/equations.md#measures;
 //   trace_<scenario>.csv    t, σ, u, u̇, u_act, f, f̂, f̂_smooth at every sample t_k = k·T;
 // then prints the measures and the paper's claims with PASS/FAIL. The figures (fig1.png …
 // fig9.png) are drawn from these files by examples/plot_paper.py (the `paper_run` target).

@@ -183,3 +183,26 @@ foreach(hosm_special_dir IN ITEMS fuzz noexcept)
     add_subdirectory(${hosm_special_dir})
   endif()
 endforeach()
+
+# --- docs/equations.md references (tests/docs/): every docs/equations.md#<anchor> cited in
+# include/hosm, tests, examples, bench and README.md exists, every header's @file comment cites
+# a section, and no reference to the old out-of-tree equations file remains.
+# docs_equation_refs_broken_anchor shows the check fails when an anchor is removed.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_equation_refs
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_equation_refs.py"
+      --root "${PROJECT_SOURCE_DIR}")
+  add_test(NAME docs_equation_refs_broken_anchor
+    COMMAND "${CMAKE_COMMAND}"
+      "-DPYTHON=${Python3_EXECUTABLE}"
+      "-DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/docs/check_equation_refs.py"
+      "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/docs/run_broken_anchor_test.cmake")
+  set_tests_properties(docs_equation_refs docs_equation_refs_broken_anchor PROPERTIES
+    LABELS docs
+    TIMEOUT 60)
+else()
+  message(STATUS "hosm: no Python 3 interpreter, docs_equation_refs not added")
+endif()

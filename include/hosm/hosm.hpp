@@ -3,7 +3,8 @@
 /// hosm: higher-order sliding-mode control, header-only. The umbrella header.
 ///
 /// Shtessel, Shkolnikov, Brown, "An Asymptotic Second-Order Smooth Sliding Mode Control",
-/// Asian Journal of Control 5(4), 2003; equations as rebuilt in docs/paper-spec.md.
+/// Asian Journal of Control 5(4), 2003; equations as hosm implements them in docs/equations.md.
+/// Start at docs/equations.md#eq-14, the paper's main law.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

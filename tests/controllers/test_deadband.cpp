@@ -1,5 +1,5 @@
 // Tests for hosm/controllers/deadband.hpp: the deadband of eq. (18), σ_db = 0 for |σ| ≤ δ,
-// else σ (a hard deadband, paper-spec [choice]), and Deadbanded<Term>.
+// else σ (a hard deadband, docs/equations.md#deadband), and Deadbanded<Term>.
 
 #include <hosm/controllers/deadband.hpp>
 #include <hosm/controllers/linear.hpp>

@@ -1,5 +1,5 @@
 // Tests for hosm/controllers/disturbance_compensation.hpp: the term −f̂_smooth of eq. (11),
-// its order of operations within a sample (paper-spec "Sampled-data loop", steps 2, 3, 5) and
+// its order of operations within a sample (docs/equations.md#order-of-operations, steps 2, 3, 5) and
 // the observer seeing the TOTAL applied control.
 
 #include <hosm/controllers/disturbance_compensation.hpp>
@@ -120,7 +120,7 @@ TEST_CASE("DisturbanceCompensation: order within a sample — estimate, filter o
 }
 
 TEMPLATE_TEST_CASE("DisturbanceCompensation: equals the observer and cascade driven by hand in "
-                   "paper-spec's order",
+                   "the documented order of operations",
                    "[controllers][disturbance_compensation]", float, double) {
   using S = TestType;
   const S T = S(1e-3);

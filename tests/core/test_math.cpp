@@ -1,5 +1,5 @@
 // Tests of include/hosm/core/math.hpp: sign and the signed powers sig(x)^p = |x|^p·sign(x)
-// (paper-spec "Notation"), scalar and channel-wise.
+// (docs/equations.md#notation), scalar and channel-wise.
 
 #include <hosm/core/math.hpp>
 

@@ -1,6 +1,6 @@
 // Tests for hosm/filters/nonlinear_manifold_filter.hpp: stage 2 of eq. (16),
 //   J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ,  dz1/dt = z2 + k1·sig(J)^½,  dz2/dt = k2·sign(J),
-// with paper-spec's [choice] of signs (+k1, +k2), forward Euler at T.
+// with the signs (+k1, +k2) of docs/equations.md#eq-16, forward Euler at T.
 
 #include <hosm/core/concepts.hpp>
 #include <hosm/core/integral_clamp.hpp>

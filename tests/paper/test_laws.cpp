@@ -1,6 +1,7 @@
 // Tests for hosm/paper/laws.hpp: the laws of the paper's Section VII, eqs. (14), (18), (19),
-// composed from hosm's policies, against hand-expanded scalar code that follows paper-spec's
-// order of operations; float against double; vector channels against scalar loops.
+// composed from hosm's policies, against hand-expanded scalar code that follows the
+// order of operations of docs/equations.md#order-of-operations; float against double; vector
+// channels against scalar loops.
 
 // This file compares long closed-loop runs bit for bit (to ~1e-14). The loop's sign() terms
 // amplify a one-ulp difference, so the comparison needs IEEE-reproducible arithmetic: no
@@ -50,7 +51,8 @@ double sig_two_thirds(double x) {
 }
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
-/// The observer of eq. (15) and the cascade of eq. (16), stepped as paper-spec's steps 2, 3, 5.
+/// The observer of eq. (15) and the cascade of eq. (16), stepped as steps 2, 3, 5 of
+/// docs/equations.md#order-of-operations.
 struct HandCompensation {
   double T;
   double sigma_hat = 0.0, w = 0.0;          // observer (eq. 15)

@@ -91,7 +91,7 @@ TEST_CASE("A burst of non-finite sigma samples: output held, states frozen, faul
   constexpr std::int64_t first = 3000;  // t = 3 s, well inside the sliding phase
   constexpr double tf = 10.0;
   constexpr double window = 1.0;
-  // The fault-free loop reaches this band (paper-spec: ~1e-6 at 100 sub-steps; 10 here).
+  // The fault-free loop reaches this band (docs/equations.md#eq-14: ~1e-6 at 100 sub-steps; 10 here).
   constexpr double band = 1e-5;
 
   const FaultRun nominal = run_with_fault<double>(-1, -1, nan_value, -1, tf, window);

@@ -2,6 +2,7 @@
 /// @file
 /// Unmodeled actuator dynamics: a cascade of first-order lags, u_act(s) = u(s) / (μ·s + 1)^n.
 /// With n = 2 and μ = 0.001 s this is the paper's eq. (17) (Figs. 4–5 and 8–9).
+/// Equations: docs/equations.md#eq-17.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/signal.hpp"
@@ -30,7 +31,7 @@ struct LagStates {
 
 /// n identical first-order lags in series, time constant μ [s], placed after the zero-order
 /// hold: μ·dx_0/dt = u_held − x_0, μ·dx_i/dt = x_{i−1} − x_i, u_act = x_{n−1}.
-/// Every lag starts at 0 (paper-spec "Plant"). Models Actuator.
+/// Every lag starts at 0 (docs/equations.md#initial-conditions). Models Actuator.
 template <Signal V, std::size_t N>
 class LagCascade {
   static_assert(N >= 1, "hosm::LagCascade needs at least one lag");

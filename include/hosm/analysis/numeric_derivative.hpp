@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The numeric control derivative the paper plots (paper-spec "Sampled-data loop" and
-/// "Measures"): u̇[k] = (u[k+1] − u[k]) / T.
+/// The numeric control derivative the paper plots (docs/equations.md#numeric-derivative):
+/// u̇[k] = (u[k+1] − u[k]) / T.
 
 #include "hosm/analysis/detail/validation.hpp"
 
@@ -26,7 +26,7 @@ template <std::floating_point S>
 
 }  // namespace detail
 
-/// The paper's numeric control derivative (paper-spec "Measures"): the K − 1 forward
+/// The paper's numeric control derivative (docs/equations.md#numeric-derivative): the K − 1 forward
 /// differences u̇[k] = (u[k+1] − u[k]) / T, k = 0..K−2, of a trace u[k] = u(k·T). u̇[k] is
 /// attributed to t_k = k·T, so the second-half rule applies to it as to any trace. As an
 /// estimate of du/dt(t_k) it is first-order accurate (error T/2·|ü|); it is second-order

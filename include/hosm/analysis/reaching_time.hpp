@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Reaching (settling) time of a trace into a band around zero: when σ reaches the sliding
-/// accuracy it then keeps (the transient before the steady state of paper-spec "Measures").
+/// accuracy it then keeps (the transient before the steady state, docs/equations.md#reaching-time).
 
 #include "hosm/analysis/detail/validation.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The adaptive-gain super-twisting law of Shtessel, Taleb & Plestan (2012), with gain bounds.
+/// Equations: docs/equations.md#adaptive-super-twisting.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"

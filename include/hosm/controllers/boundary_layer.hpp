@@ -4,6 +4,7 @@
 /// paper's introduction cites, u = −ρ·sat(σ/ε) (Slotine & Li 1991 §7.3; Utkin, Guldner & Shi
 /// 1999, the paper's refs. [1, 5]) and u = −ρ·σ/(|σ| + ε) (the sigmoid of Edwards & Spurgeon
 /// 1998, the paper's ref. [6]).
+/// Equations: docs/equations.md#boundary-layer.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/sample.hpp"

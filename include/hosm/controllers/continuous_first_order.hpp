@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The continuous first-order sliding-mode law of eq. (4): u = −ρ·sig(σ)^½.
+/// Equations: docs/equations.md#eq-4.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"

@@ -2,6 +2,7 @@
 /// @file
 /// The continuous twisting algorithm (Torres-González, Fridman & Moreno 2015), with dσ/dt from
 /// a robust exact differentiator.
+/// Equations: docs/equations.md#continuous-twisting.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The deadband of eq. (18): the σ that one term of a law sees is zeroed inside |σ| ≤ δ.
+/// Equations: docs/equations.md#deadband (of docs/equations.md#eq-18).
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -13,7 +14,7 @@
 
 namespace hosm {
 
-/// σ_db = 0 when |σ| ≤ width, else σ_db = σ, channel by channel (paper-spec, eq. 18
+/// σ_db = 0 when |σ| ≤ width, else σ_db = σ, channel by channel (docs/equations.md#deadband, eq. 18
 /// [choice]: a hard deadband, not a shifted one). The paper uses width = 2.5·10⁻⁶.
 /// Precondition: width finite and ≥ 0 (0 is the identity).
 template <std::floating_point S>

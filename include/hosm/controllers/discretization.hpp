@@ -29,6 +29,7 @@
 ///     is not robust to unmodeled fast dynamics: behind the actuator of eq. (17) it chatters
 ///     (examples/law_comparison), where the plain `ImplicitEuler` does not.
 ///     It needs `advance` to see the control really applied (the SampledController protocol).
+/// Equations: docs/equations.md#implicit-euler, docs/equations.md#one-step-disturbance-estimate.
 
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"

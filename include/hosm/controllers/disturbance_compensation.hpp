@@ -2,6 +2,7 @@
 /// @file
 /// Disturbance compensation, eq. (11): the term −f̂_smooth, from a disturbance observer and a
 /// low-pass filter on its estimate.
+/// Equations: docs/equations.md#eq-11, docs/equations.md#order-of-operations.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/sample.hpp"
@@ -13,7 +14,7 @@
 namespace hosm {
 
 /// u = −f̂_smooth, with f̂ from `Observer` (eq. 12/15) and f̂_smooth = `LowPass` applied to f̂
-/// (eq. 13/16). Order within a sample (paper-spec "Sampled-data loop"):
+/// (eq. 13/16). Order within a sample (docs/equations.md#order-of-operations):
 ///  output: f̂_k = observer.estimate(σ_k); f̂_smooth,k = filter.output() (prior state);
 ///          return −f̂_smooth,k;
 ///  advance: filter.advance(f̂_k, T); observer.advance(σ_k, u_applied, T), where u_applied

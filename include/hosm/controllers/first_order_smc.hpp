@@ -3,6 +3,7 @@
 /// The classical first-order sliding-mode law u = −ρ·sign(σ) (Utkin 1977), with its
 /// discretization chosen at compile time: explicit (the digital-chattering baseline) or implicit
 /// (Acary & Brogliato 2010, chattering-free).
+/// Equations: docs/equations.md#first-order-smc, docs/equations.md#implicit-euler.
 
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/core/config_error.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Moreno's generalized super-twisting algorithm (GSTA): super-twisting with added linear terms.
+/// Equations: docs/equations.md#generalized-super-twisting.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

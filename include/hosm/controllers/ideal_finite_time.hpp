@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The ideal finite-time law of eq. (3), for a known disturbance: u = −f(σ, t) − ρ·sig(σ)^½.
+/// Equations: docs/equations.md#eq-3.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"

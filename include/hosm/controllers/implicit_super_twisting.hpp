@@ -3,6 +3,7 @@
 /// The implicit (backward-Euler) discretization of the super-twisting law (Brogliato, Polyakov &
 /// Efimov 2020), solved in closed form at each sample, and `DiscreteSuperTwisting<V, D>`, which
 /// picks the explicit `SuperTwisting` or this class at compile time.
+/// Equations: docs/equations.md#implicit-super-twisting.
 
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/controllers/super_twisting.hpp"

@@ -2,6 +2,7 @@
 /// @file
 /// The linear term −k·σ of eqs. (14), (18), (19), "to compensate mostly for the initial
 /// condition" (paper, Section VII).
+/// Equations: docs/equations.md#linear-term.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/sample.hpp"

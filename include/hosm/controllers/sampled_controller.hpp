@@ -3,6 +3,7 @@
 /// A control law made into a discrete-time controller with a sample period T: the adapter
 /// between the laws of the paper (which hold gains and states) and a sampled-data loop or a
 /// user's own real-time loop.
+/// Equations: docs/equations.md#sampled-data-loop, docs/equations.md#order-of-operations.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

@@ -3,6 +3,7 @@
 /// Actuator saturation, applied between a controller's output and its advance, so that every
 /// state of the controller (the disturbance observer's σ̂, the integrals) is advanced with the
 /// control that really reached the plant.
+/// Equations: docs/equations.md#anti-windup.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The paper's smooth nonlinear PI law, eq. (7): u = −α1·sig(σ)^½ − α0·∫sig(σ)^⅓dτ.
+/// Equations: docs/equations.md#eq-7, docs/equations.md#theorem.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

@@ -1,6 +1,8 @@
 #pragma once
 /// @file
 /// Composition of control laws: the terms of eqs. (11), (14), (18), (19) added at compile time.
+/// Equations: docs/equations.md#eq-11, docs/equations.md#eq-14, docs/equations.md#eq-18,
+/// docs/equations.md#eq-19.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/lanes.hpp"

@@ -2,6 +2,7 @@
 /// @file
 /// Levant's super-twisting law, eq. (6): u = −ρ1·sig(σ)^½ − ρ0·∫sign(σ)dτ
 /// (the paper's comparison law, eq. 19, adds −10σ).
+/// Equations: docs/equations.md#eq-6, docs/equations.md#eq-19.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

@@ -3,6 +3,7 @@
 /// Levant's twisting algorithm (Levant 1993), with dσ/dt from a robust exact differentiator,
 /// and `Integrated<Law>`, which applies a law to du/dt: the standard way (Levant 1993) to use a
 /// second-order algorithm on a relative-degree-one plant such as the paper's eq. (1).
+/// Equations: docs/equations.md#twisting, docs/equations.md#integrated.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

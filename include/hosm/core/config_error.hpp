@@ -7,6 +7,7 @@
 /// `enforce(check(...))`, which throws `std::invalid_argument` naming the component, the
 /// parameter and its bad value. Code built with `-fno-exceptions` uses `try_make<T>(args...)`,
 /// which runs `T::check(args...)` first and returns a `Result<T>` instead of throwing.
+/// Infrastructure: no equation (parameter validation of every component).
 
 #include <cmath>
 #include <cstdio>

@@ -2,6 +2,7 @@
 /// @file
 /// Anti-windup policies for the integral states of the laws, observers and filters
 /// (the ∫…dτ of eqs. 6, 7, 12, 15, 16).
+/// Equations: docs/equations.md#anti-windup.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/lanes.hpp"

@@ -13,6 +13,7 @@
 /// or with HOSM_NO_SIMD defined, `lane_width<S>` is 1 and the kernels run channel by channel
 /// (with the same results). Define HOSM_NO_SIMD for every translation unit of a program or
 /// for none: the two settings give different definitions of the same inline entities.
+/// Equations: the sign and sig of docs/equations.md#notation, lane by lane.
 
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"

@@ -3,6 +3,7 @@
 /// Channel types: a sliding variable is either one scalar or a fixed-size Eigen column
 /// vector, one independent channel per row (the paper's "m independent first-order dynamics"
 /// after the diagonalization method, Section II).
+/// Equations: docs/equations.md#eq-1 (one channel per sliding variable).
 
 #include <Eigen/Core>
 

@@ -41,6 +41,7 @@
 ///
 /// (The λ_n column is the recursive-form sequence 1.1, 1.5, 2, 3, 5, 7, 10, 12 of Levant 2018;
 /// Levant 2003 gave 1.1, 1.5, 2, 3, 5, 8 for the recursive form, n ≤ 5.)
+/// Equations: docs/equations.md#levant-differentiator, docs/equations.md#levant-gains.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Two filters in series, and the paper's cascade of eq. (16): f̂_smooth = z1.
+/// Equations: docs/equations.md#eq-13, docs/equations.md#eq-16.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"

@@ -2,6 +2,7 @@
 /// @file
 /// Stage 2 of the paper's low-pass filter cascade, eq. (16): a filter on a nonlinear dynamic
 /// sliding manifold J (the paper's ref. [18]).
+/// Equations: docs/equations.md#eq-16-stage-2.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -15,8 +16,9 @@ namespace hosm {
 /// z1 tracks its input z3 through the manifold J (eq. 16, with the paper's c = 0.2,
 /// k1 = 10, k2 = 5):
 ///   J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ,  dz1/dt = z2 + k1·sig(J)^½,  dz2/dt = k2·sign(J).
-/// [choice] signs +k1, +k2 (paper-spec): a super-twisting on J drives J → 0 in finite time,
-/// and on J = 0, d(z3 − z1)/dt = −c·sig(z3 − z1)^⅔, so z1 reaches z3 in finite time too.
+/// Reconstruction: signs +k1, +k2 (docs/equations.md#eq-16): a super-twisting on J drives
+/// J → 0 in finite time, and on J = 0, d(z3 − z1)/dt = −c·sig(z3 − z1)^⅔, so z1 reaches z3
+/// in finite time too.
 /// Forward Euler at T with d_k = x_k − z1_k, J_k = d_k + c·q_k:
 ///   z1 += T·(z2 + k1·sig(J_k)^½),  z2 += T·k2·sign(J_k),  q += T·sig(d_k)^⅔.
 /// Output y_k = z1_k. Preconditions: c, k1, k2 > 0. `Clamp` limits z2 and q. Models Filter.

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Stage 1 of the paper's low-pass filter cascade, eq. (16): a super-twisting filter.
+/// Equations: docs/equations.md#eq-16-stage-1.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

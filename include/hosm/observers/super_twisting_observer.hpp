@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The super-twisting disturbance observer of eqs. (12) and (15).
+/// Equations: docs/equations.md#eq-12, docs/equations.md#eq-15.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"

@@ -2,6 +2,7 @@
 /// @file
 /// The control laws of the paper's Section VII, each as one declaration composed from hosm's
 /// policies. Every gain is the paper's.
+/// Equations: docs/equations.md#eq-14, docs/equations.md#eq-18, docs/equations.md#eq-19.
 
 #include "hosm/controllers/deadband.hpp"
 #include "hosm/controllers/disturbance_compensation.hpp"

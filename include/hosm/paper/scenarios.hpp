@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The numerical experiments of the paper's Section VII as named scenarios (paper-spec
-/// "Scenarios to reproduce"), one function that runs a scenario into a recorded trace, the
-/// measures of paper-spec "Measures" computed from that trace, the T-sweep of the accuracy
+/// The numerical experiments of the paper's Section VII as named scenarios
+/// (docs/equations.md#scenarios), one function that runs a scenario into a recorded trace, the
+/// measures of docs/equations.md#measures computed from that trace, the T-sweep of the accuracy
 /// order, and the paper's claims checked against the measures. The examples `paper_figures`
 /// and `accuracy_order` and the claim tests (tests/paper/test_scenarios.cpp) all go through
 /// this header, so an executable and a test measure exactly the same thing.
@@ -39,7 +39,7 @@
 
 namespace hosm::paper {
 
-/// The scenarios: the four of the paper's Section VII (paper-spec table) and the first-order
+/// The scenarios: the four of the paper's Section VII (docs/equations.md#scenarios) and the first-order
 /// law of eq. (4) as the contrast of the accuracy-order sweep (Section III).
 enum class Scenario {
   smooth,                   ///< eq. 14 + observer 15 + filter 16, no actuator (Figs. 1–3)
@@ -153,7 +153,7 @@ struct ScenarioTrace {
   [[nodiscard]] bool has_estimate() const noexcept { return !f_hat_smooth.empty(); }
 };
 
-/// The measures of paper-spec "Measures" for one trace (all over the second half,
+/// The measures of docs/equations.md#measures for one trace (all over the second half,
 /// t_k ∈ [tf/2, tf], by the rule of hosm/analysis/steady_state.hpp).
 template <std::floating_point S>
 struct ScenarioMetrics {
@@ -163,7 +163,7 @@ struct ScenarioMetrics {
   std::optional<S> max_abs_estimation_error;  ///< max |f − f̂_smooth|, laws with the observer
 };
 
-/// The chattering cutoff of paper-spec "Measures" [Hz].
+/// The chattering cutoff of docs/equations.md#chattering [Hz].
 inline constexpr double chattering_cutoff_hz = 50.0;
 
 namespace detail {
@@ -294,7 +294,7 @@ template <std::floating_point S>
   return m;
 }
 
-/// One scenario's accuracy over a sweep of T (paper-spec "Measures": accuracy order), τ = T/N
+/// One scenario's accuracy over a sweep of T (docs/equations.md#accuracy-order), τ = T/N
 /// with the same N throughout, tf and σ(0) the paper's.
 template <std::floating_point S>
 struct AccuracySweep {

@@ -2,6 +2,7 @@
 /// @file
 /// A scalar linear plant dx/dt = a·x + b·u, whose zero-order-hold discretization is known in
 /// closed form; the reference for the loop's hold and integrator tests.
+/// Equations: the hold of docs/equations.md#zoh, checked against an exact solution.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/signal.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The paper's plant, eq. (1): the dynamics of one sliding variable, dσ/dt = f(σ, t) + u_act.
+/// Equations: docs/equations.md#eq-1, docs/equations.md#disturbance.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/signal.hpp"
@@ -11,7 +12,7 @@
 
 namespace hosm {
 
-/// The disturbance of every simulation in the paper (Section II, paper-spec "Plant"):
+/// The disturbance of every simulation in the paper (Section II, docs/equations.md#disturbance):
 /// f(σ, t) = exp(σ) − 1 + sin t, channel by channel. [choice] "eσ –1" read as e^σ − 1,
 /// which vanishes at σ = 0. |df/dt| = |e^σ·dσ/dt + cos t|, about 1 near σ = 0.
 struct PaperDisturbance {

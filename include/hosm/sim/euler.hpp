@@ -2,6 +2,7 @@
 /// @file
 /// Explicit (forward) Euler sub-step, the integrator of the paper's Section VII
 /// (τ = 10⁻⁵ s under a T = 10⁻³ s zero-order hold).
+/// Equations: docs/equations.md#integrators.
 
 #include <concepts>
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// The continuous state that the sub-step integrator advances: plant and actuator together.
+/// Equations: docs/equations.md#integrators.
 
 #include "hosm/core/concepts.hpp"
 

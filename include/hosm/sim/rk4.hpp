@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Classical fourth-order Runge–Kutta sub-step, the alternative to the paper's Euler.
+/// Equations: docs/equations.md#integrators.
 
 #include <concepts>
 

@@ -2,6 +2,7 @@
 /// @file
 /// The sampled-data loop of the paper's Section VII: a discrete-time controller, a zero-order
 /// hold, an actuator and a continuous plant integrated with N fixed sub-steps per sample.
+/// Equations: docs/equations.md#sampled-data-loop, docs/equations.md#zoh.
 
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/core/concepts.hpp"
@@ -46,7 +47,7 @@ struct NoRecording {
 /// same held u_k). The controller never runs inside the right-hand side.
 ///
 /// At t = 0 the controller sees σ(0) from the plant's initial state, with all of its own
-/// states at their initial values (paper-spec: σ(0) = 1, controller states 0); the first
+/// states at their initial values (docs/equations.md#initial-conditions: σ(0) = 1, states 0); the first
 /// control u_0 is held over [0, T).
 ///
 /// The continuous parts never see the controller's internals, and the controller sees the

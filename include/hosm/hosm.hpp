@@ -4,7 +4,7 @@
 ///
 /// Shtessel, Shkolnikov, Brown, "An Asymptotic Second-Order Smooth Sliding Mode Control",
 /// Asian Journal of Control 5(4), 2003; equations as hosm implements them in docs/equations.md.
-/// Start at docs/equations.md#eq-14, the paper's main law.
+/// Start at `docs/equations.md#eq-14`, the paper's main law.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

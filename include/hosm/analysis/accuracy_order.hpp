@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Accuracy order (docs/equations.md#accuracy-order: "the slope of log(accuracy) against log(T) over a
+/// Accuracy order (`docs/equations.md#accuracy-order`: "the slope of log(accuracy) against log(T) over a
 /// sweep of T"). Second-order sliding predicts accuracy = O(T²), a slope of about 2 (the
 /// paper's headline claim: halve T and |σ| falls about fourfold).
 
@@ -91,7 +91,7 @@ template <std::floating_point S>
   return detail::loglog_fit_checked("loglog_fit", periods, accuracies);
 }
 
-/// The accuracy order (docs/equations.md#accuracy-order): the least-squares slope of ln(accuracy) against
+/// The accuracy order (`docs/equations.md#accuracy-order`): the least-squares slope of ln(accuracy) against
 /// ln(T), loglog_fit(periods, accuracies).slope. About 2 for second-order sliding.
 /// @throws std::invalid_argument as loglog_fit.
 template <std::floating_point S>

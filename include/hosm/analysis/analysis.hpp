@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Umbrella header of hosm::analysis: the offline measures of docs/equations.md#measures, computed
+/// Umbrella header of hosm::analysis: the offline measures of `docs/equations.md#measures`, computed
 /// from recorded traces sampled at t_k = k·T (steady-state accuracy, numeric control
 /// derivative, chattering (a) and (b), estimation error, reaching time, accuracy order).
 /// They allocate and throw std::invalid_argument on bad input: use them after a run, never in

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Chattering measures (docs/equations.md#chattering: "of the numeric control derivative
+/// Chattering measures (`docs/equations.md#chattering`: "of the numeric control derivative
 /// u̇[k] = (u[k+1] − u[k])/T over the second half, (a) the fraction of its spectral energy (mean
 /// removed) above 50 Hz, and (b) its mean absolute sample-to-sample change").
 ///
@@ -99,7 +99,7 @@ template <std::floating_point S>
 }  // namespace detail
 
 /// The fraction of the spectral energy of x (mean removed) above cutoff_hz: the general tool
-/// behind chattering measure (a) of docs/equations.md#chattering.
+/// behind chattering measure (a) of `docs/equations.md#chattering`.
 ///
 /// Definition. x[k] is sampled at t_k = k·T, k = 0..N−1. Remove the mean, take the DFT
 /// X_j = Σ_k (x[k] − x̄)·e^{−2πi·jk/N} (Eigen's FFT, kissfft backend), and the one-sided bins
@@ -129,6 +129,7 @@ template <std::floating_point S>
 /// @return a value in [0, 1].
 /// @throws std::invalid_argument if x is empty or holds a non-finite sample, or if
 ///         sample_period or cutoff_hz is out of range.
+/// @param x the trace x[k] = x(k·T), at least 2 samples.
 template <std::floating_point S>
 [[nodiscard]] S hf_energy_fraction(std::span<const S> x, std::type_identity_t<S> sample_period,
                                    std::type_identity_t<S> cutoff_hz = S{50}) {
@@ -140,7 +141,7 @@ template <std::floating_point S>
   return detail::hf_energy_fraction_unchecked(x, sample_period, cutoff_hz);
 }
 
-/// Chattering measure (a) of docs/equations.md#chattering: the fraction of the spectral energy
+/// Chattering measure (a) of `docs/equations.md#chattering`: the fraction of the spectral energy
 /// (mean removed) of the numeric control derivative u̇[k] = (u[k+1] − u[k])/T above cutoff_hz
 /// (the paper's 50 Hz), over the second half. Computed as
 /// hf_energy_fraction(second_half(numeric_derivative(u, T)), T, cutoff_hz): the K − 1 samples
@@ -149,6 +150,8 @@ template <std::floating_point S>
 ///        u̇ is not empty).
 /// @throws std::invalid_argument on a too-short or non-finite u, or sample_period or cutoff_hz
 ///         out of range (see hf_energy_fraction).
+/// @param sample_period T in seconds, finite and > 0.
+/// @param cutoff_hz finite, ≥ 0 and below 1/(2T); the paper's measure uses 50 Hz.
 template <std::floating_point S>
 [[nodiscard]] S chattering_hf_fraction(std::span<const S> u,
                                        std::type_identity_t<S> sample_period,
@@ -164,7 +167,7 @@ template <std::floating_point S>
 }
 
 /// The mean absolute sample-to-sample change (1/(K−1))·Σ_k |x[k+1] − x[k]|: the general tool
-/// behind chattering measure (b) of docs/equations.md#chattering. In the units of x (per sample, not
+/// behind chattering measure (b) of `docs/equations.md#chattering`. In the units of x (per sample, not
 /// per second).
 /// @throws std::invalid_argument if x has fewer than 2 samples or holds a non-finite sample.
 template <std::floating_point S>
@@ -175,7 +178,7 @@ template <std::floating_point S>
   return detail::mean_abs_change_unchecked(x);
 }
 
-/// Chattering measure (b) of docs/equations.md#chattering: mean |u̇[k+1] − u̇[k]| over the second half
+/// Chattering measure (b) of `docs/equations.md#chattering`: mean |u̇[k+1] − u̇[k]| over the second half
 /// of the numeric control derivative u̇[k] = (u[k+1] − u[k])/T, i.e.
 /// mean_abs_change(second_half(numeric_derivative(u, T))). In units of u per second (u̇'s
 /// units); for a smooth u it scales as T·|ü|, for a chattering one it does not shrink with T.
@@ -183,6 +186,7 @@ template <std::floating_point S>
 ///        two samples).
 /// @throws std::invalid_argument on a too-short or non-finite u, or a sample_period that is not
 ///         finite and > 0.
+/// @param sample_period T in seconds, finite and > 0.
 template <std::floating_point S>
 [[nodiscard]] S chattering_mean_abs_dudot_change(std::span<const S> u,
                                                  std::type_identity_t<S> sample_period) {

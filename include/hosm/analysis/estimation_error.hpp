@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Estimation error (docs/equations.md#estimation-error: "max |f(σ, t) − f̂_smooth| over the
+/// Estimation error (`docs/equations.md#estimation-error`: "max |f(σ, t) − f̂_smooth| over the
 /// second half").
 
 #include "hosm/analysis/detail/validation.hpp"
@@ -14,7 +14,7 @@
 
 namespace hosm::analysis {
 
-/// Estimation error (docs/equations.md#estimation-error): max_k |f[k] − f_hat[k]| over the second half of
+/// Estimation error (`docs/equations.md#estimation-error`): max_k |f[k] − f_hat[k]| over the second half of
 /// the traces, indices k ≥ ceil(K/2) (the rule of steady_state.hpp). f is the true disturbance
 /// f(σ(kT), kT) recorded alongside its estimate f_hat = f̂_smooth at the same samples.
 /// @throws std::invalid_argument if f has fewer than 2 samples, f_hat's length differs from

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The numeric control derivative the paper plots (docs/equations.md#numeric-derivative):
+/// The numeric control derivative the paper plots (`docs/equations.md#numeric-derivative`):
 /// u̇[k] = (u[k+1] − u[k]) / T.
 
 #include "hosm/analysis/detail/validation.hpp"
@@ -26,7 +26,7 @@ template <std::floating_point S>
 
 }  // namespace detail
 
-/// The paper's numeric control derivative (docs/equations.md#numeric-derivative): the K − 1 forward
+/// The paper's numeric control derivative (`docs/equations.md#numeric-derivative`): the K − 1 forward
 /// differences u̇[k] = (u[k+1] − u[k]) / T, k = 0..K−2, of a trace u[k] = u(k·T). u̇[k] is
 /// attributed to t_k = k·T, so the second-half rule applies to it as to any trace. As an
 /// estimate of du/dt(t_k) it is first-order accurate (error T/2·|ü|); it is second-order
@@ -35,6 +35,7 @@ template <std::floating_point S>
 /// @param sample_period T in seconds, finite and > 0.
 /// @throws std::invalid_argument if u has fewer than 2 samples, holds a non-finite sample, or
 ///         sample_period is not finite and > 0.
+/// @param u the control trace u[k] = u(k·T), at least 2 samples.
 template <std::floating_point S>
 [[nodiscard]] std::vector<S> numeric_derivative(std::span<const S> u,
                                                 std::type_identity_t<S> sample_period) {

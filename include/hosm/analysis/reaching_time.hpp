@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Reaching (settling) time of a trace into a band around zero: when σ reaches the sliding
-/// accuracy it then keeps (the transient before the steady state, docs/equations.md#reaching-time).
+/// accuracy it then keeps (the transient before the steady state, `docs/equations.md#reaching-time`).
 
 #include "hosm/analysis/detail/validation.hpp"
 
@@ -26,6 +26,7 @@ namespace hosm::analysis {
 /// @param band the half-width of the band, finite and > 0, in the units of x.
 /// @throws std::invalid_argument if x is empty or holds a non-finite sample, or if
 ///         sample_period or band is not finite and > 0.
+/// @param x the trace x[k] = x(k·T), at least 1 sample.
 template <std::floating_point S>
 [[nodiscard]] std::optional<S> reaching_time(std::span<const S> x,
                                              std::type_identity_t<S> sample_period,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Steady-state accuracy (docs/equations.md#steady-state: "max |σ(kT)| over the second half of the run,
+/// Steady-state accuracy (`docs/equations.md#steady-state`: "max |σ(kT)| over the second half of the run,
 /// t ∈ [tf/2, tf]") and the second-half rule every second-half measure shares.
 ///
 /// Second-half rule. A trace of K samples x[k] is taken at t_k = k·T, k = 0..K−1, and the run
@@ -49,7 +49,7 @@ template <std::floating_point S>
   return result;
 }
 
-/// Steady-state accuracy (docs/equations.md#steady-state): max |x[k]| over the second half of the trace,
+/// Steady-state accuracy (`docs/equations.md#steady-state`): max |x[k]| over the second half of the trace,
 /// t_k ∈ [tf/2, tf] (indices k ≥ ceil(K/2)). With x the recorded σ(kT) this is the paper's
 /// sliding accuracy, expected O(T²) for second-order sliding.
 /// @throws std::invalid_argument if x has fewer than 2 samples (empty second half) or holds a

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The adaptive-gain super-twisting law of Shtessel, Taleb & Plestan (2012), with gain bounds.
-/// Equations: docs/equations.md#adaptive-super-twisting.
+/// Equations: `docs/equations.md#adaptive-super-twisting`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
@@ -46,14 +46,19 @@ struct AdaptiveSuperTwistingParameters {
 template <Signal V>
 class AdaptiveSuperTwisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The parameters.
   using parameters_type = AdaptiveSuperTwistingParameters<scalar_type>;
 
+  /// Preconditions: every parameter finite and > 0, α_m ≤ α0 ≤ α_max (else std::invalid_argument).
   explicit AdaptiveSuperTwisting(const parameters_type& p) : p_(p) {
     enforce(check(p));
     reset();
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(const parameters_type& p) noexcept {
     constexpr const char* c = "AdaptiveSuperTwisting";
     return config::first_error(
@@ -67,6 +72,7 @@ class AdaptiveSuperTwisting {
                         static_cast<double>(p.alpha0), "in [alpha_min, alpha_max]"));
   }
 
+  /// u_k = −α_k·sig(σ_k)^½ + v_k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     V u = zero_signal<V>();
     for (int i = 0; i < channels_of<V>; ++i)
@@ -74,6 +80,7 @@ class AdaptiveSuperTwisting {
     return u;
   }
 
+  /// v_{k+1} = v_k − T·(β_k/2)·sign σ_k; α_{k+1} = clamp(α_k + T·α̇_k, α_m, α_max).
   void advance(const Sample<V>& s, const V&) noexcept {
     const scalar_type T = s.period;
     const scalar_type rate = p_.omega1 * std::sqrt(p_.gamma1 / scalar_type{2});
@@ -87,6 +94,7 @@ class AdaptiveSuperTwisting {
     }
   }
 
+  /// α = α0 on every channel, v = 0.
   void reset() noexcept {
     alpha_ = constant_signal<V>(p_.alpha0);
     v_ = zero_signal<V>();
@@ -100,6 +108,7 @@ class AdaptiveSuperTwisting {
   }
   /// v, the integral term.
   [[nodiscard]] const V& integral() const noexcept { return v_; }
+  /// The parameters.
   [[nodiscard]] const parameters_type& parameters() const noexcept { return p_; }
 
  private:

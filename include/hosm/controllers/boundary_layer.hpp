@@ -4,7 +4,7 @@
 /// paper's introduction cites, u = −ρ·sat(σ/ε) (Slotine & Li 1991 §7.3; Utkin, Guldner & Shi
 /// 1999, the paper's refs. [1, 5]) and u = −ρ·σ/(|σ| + ε) (the sigmoid of Edwards & Spurgeon
 /// 1998, the paper's ref. [6]).
-/// Equations: docs/equations.md#boundary-layer.
+/// Equations: `docs/equations.md#boundary-layer`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/sample.hpp"
@@ -18,7 +18,9 @@ namespace hosm {
 /// Shape sat(σ/ε) = max(−1, min(1, σ/ε)): linear with slope 1/ε inside the layer |σ| ≤ ε,
 /// ±1 outside (Slotine & Li 1991).
 struct SaturationLayer {
+  /// The shape's name in CSV files and tables.
   static constexpr const char* name = "saturation";
+  /// sat(σ/ε).
   template <std::floating_point S>
   [[nodiscard]] static S shape(S sigma, S epsilon) noexcept {
     const S x = sigma / epsilon;
@@ -29,7 +31,9 @@ struct SaturationLayer {
 /// Shape σ/(|σ| + ε): smooth except at nothing, → ±1 as |σ| → ∞, slope 1/ε at 0
 /// (Edwards & Spurgeon 1998).
 struct SigmoidLayer {
+  /// The shape's name in CSV files and tables.
   static constexpr const char* name = "sigmoid";
+  /// σ/(|σ| + ε).
   template <std::floating_point S>
   [[nodiscard]] static S shape(S sigma, S epsilon) noexcept {
     return sigma / (std::fabs(sigma) + epsilon);
@@ -47,28 +51,38 @@ struct SigmoidLayer {
 template <Signal V, class Shape = SaturationLayer>
 class BoundaryLayer {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The continuous replacement of sign (SaturationLayer or SigmoidLayer).
   using shape_type = Shape;
 
+  /// Preconditions ρ, ε > 0 (else std::invalid_argument).
   BoundaryLayer(scalar_type rho, scalar_type epsilon) : rho_(rho), epsilon_(epsilon) {
     enforce(check(rho, epsilon));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho, scalar_type epsilon) noexcept {
     return config::first_error(config::positive("BoundaryLayer", "rho", rho),
                                config::positive("BoundaryLayer", "epsilon", epsilon));
   }
 
+  /// u_k = −ρ·Shape(σ_k, ε), channel by channel.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     const scalar_type rho = rho_;
     const scalar_type eps = epsilon_;
     return map_channels(s.sigma,
                         [rho, eps](scalar_type x) noexcept { return -rho * Shape::shape(x, eps); });
   }
+  /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
+  /// Stateless: nothing to reset.
   void reset() noexcept {}
 
+  /// ρ, the gain (units of u).
   [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
+  /// ε, the layer half-width (units of σ).
   [[nodiscard]] scalar_type epsilon() const noexcept { return epsilon_; }
 
  private:
@@ -76,6 +90,7 @@ class BoundaryLayer {
   scalar_type epsilon_;
 };
 
+/// Deduces the scalar type from the gains (saturation shape).
 template <std::floating_point S>
 BoundaryLayer(S, S) -> BoundaryLayer<S>;
 

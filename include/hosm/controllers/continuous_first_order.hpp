@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The continuous first-order sliding-mode law of eq. (4): u = −ρ·sig(σ)^½.
-/// Equations: docs/equations.md#eq-4.
+/// Equations: `docs/equations.md#eq-4`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
@@ -17,26 +17,35 @@ namespace hosm {
 template <Signal V>
 class ContinuousFirstOrder {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Precondition: ρ finite and > 0 (else std::invalid_argument).
   explicit ContinuousFirstOrder(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho) noexcept {
     return config::positive("ContinuousFirstOrder", "rho", rho);
   }
 
+  /// u_k = −ρ·sig(σ_k)^½.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return V(-rho_ * sig_half(s.sigma));
   }
+  /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
+  /// Stateless: nothing to reset.
   void reset() noexcept {}
 
+  /// ρ.
   [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
 
  private:
   scalar_type rho_;
 };
 
+/// Deduces the scalar type from the gain.
 template <std::floating_point S>
 ContinuousFirstOrder(S) -> ContinuousFirstOrder<S>;
 

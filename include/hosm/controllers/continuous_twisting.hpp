@@ -2,7 +2,7 @@
 /// @file
 /// The continuous twisting algorithm (Torres-González, Fridman & Moreno 2015), with dσ/dt from
 /// a robust exact differentiator.
-/// Equations: docs/equations.md#continuous-twisting.
+/// Equations: `docs/equations.md#continuous-twisting`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -40,15 +40,22 @@ template <Signal V, DerivativeEstimator Diff = LevantDifferentiator<V, 1>,
   requires std::same_as<typename Diff::signal_type, V>
 class ContinuousTwisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The estimator of dσ/dt (a DerivativeEstimator).
   using differentiator_type = Diff;
 
   /// The gains (k1, k2, k3, k4).
   struct Gains {
+    /// Gain on sig(σ)^⅓.
     scalar_type k1;
+    /// Gain on sig(dσ/dt)^½.
     scalar_type k2;
+    /// Gain on sign(σ) in dη/dt (k3 > k4).
     scalar_type k3;
+    /// Gain on sign(dσ/dt) in dη/dt.
     scalar_type k4;
   };
 
@@ -58,10 +65,12 @@ class ContinuousTwisting {
             scalar_type(2.3) * L, scalar_type(1.1) * L};
   }
 
+  /// Preconditions k1, k2 > 0, k3 > k4 > 0 (else std::invalid_argument); `clamp` limits η.
   ContinuousTwisting(Gains gains, Diff differentiator, Clamp clamp = Clamp{})
       : g_(gains), diff_(std::move(differentiator)), clamp_(clamp) {
     enforce(check(gains, clamp));
   }
+  /// The gain check the constructor enforces, without throwing.
   [[nodiscard]] static ConfigStatus check(const Gains& g, const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(
         config::positive("ContinuousTwisting", "k1", g.k1),
@@ -72,20 +81,24 @@ class ContinuousTwisting {
                         "> k4"),
         clamp.check());
   }
+  /// The constructor's argument list check, for `try_make<ContinuousTwisting>(...)`.
   [[nodiscard]] static ConfigStatus check(const Gains& g, const Diff&,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return check(g, clamp);
   }
 
+  /// u_k = −k1·sig(σ_k)^⅓ − k2·sig(ŝ_k)^½ + η_k, ŝ_k the differentiator's prior estimate.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     const V sd = V(diff_.estimate(1));
     return V(-g_.k1 * sig_third(s.sigma) - g_.k2 * sig_half(sd) + eta_);
   }
+  /// η_{k+1} = η_k − T·(k3·sign σ_k + k4·sign ŝ_k); feeds σ_k to the differentiator.
   void advance(const Sample<V>& s, const V&) noexcept {
     const V sd = V(diff_.estimate(1));
     eta_ = clamp_(V(eta_ - s.period * V(g_.k3 * sign(s.sigma) + g_.k4 * sign(sd))));
     diff_.advance(s.sigma, s.period);
   }
+  /// Resets the differentiator; η = 0.
   void reset() noexcept {
     diff_.reset();
     eta_ = zero_signal<V>();
@@ -93,8 +106,11 @@ class ContinuousTwisting {
 
   /// η, the discontinuous integral term (→ −Δ in the sliding mode).
   [[nodiscard]] const V& integral() const noexcept { return eta_; }
+  /// The estimate of dσ/dt at the current sample.
   [[nodiscard]] V sigma_dot() const noexcept { return V(diff_.estimate(1)); }
+  /// The gains.
   [[nodiscard]] const Gains& gains() const noexcept { return g_; }
+  /// The differentiator.
   [[nodiscard]] const Diff& differentiator() const noexcept { return diff_; }
 
  private:

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The deadband of eq. (18): the σ that one term of a law sees is zeroed inside |σ| ≤ δ.
-/// Equations: docs/equations.md#deadband (of docs/equations.md#eq-18).
+/// Equations: `docs/equations.md#deadband` (of `docs/equations.md#eq-18`).
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -14,19 +14,23 @@
 
 namespace hosm {
 
-/// σ_db = 0 when |σ| ≤ width, else σ_db = σ, channel by channel (docs/equations.md#deadband, eq. 18
+/// σ_db = 0 when |σ| ≤ width, else σ_db = σ, channel by channel (`docs/equations.md#deadband`, eq. 18
 /// [choice]: a hard deadband, not a shifted one). The paper uses width = 2.5·10⁻⁶.
 /// Precondition: width finite and ≥ 0 (0 is the identity).
 template <std::floating_point S>
 class Deadband {
  public:
+  /// The scalar type of the width.
   using scalar_type = S;
 
+  /// Precondition: width finite and ≥ 0 (else std::invalid_argument).
   explicit Deadband(S width) : width_(width) { enforce(check(width)); }
+  /// The check of `width` that the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(S width) noexcept {
     return config::non_negative("Deadband", "width", width);
   }
 
+  /// σ_db: 0 on the channels with |σ| ≤ width, σ on the others.
   template <Signal V>
   [[nodiscard]] V operator()(const V& sigma) const noexcept {
     const auto w = static_cast<scalar_of<V>>(width_);
@@ -38,12 +42,14 @@ class Deadband {
   [[nodiscard]] L operator()(const L& sigma) const noexcept {
     return deadband_lanes(sigma, static_cast<lane_scalar<L>>(width_));
   }
+  /// δ, the half-width, in the units of σ.
   [[nodiscard]] S width() const noexcept { return width_; }
 
  private:
   S width_;
 };
 
+/// Deduces the scalar type from the width.
 template <std::floating_point S>
 Deadband(S) -> Deadband<S>;
 
@@ -53,15 +59,20 @@ Deadband(S) -> Deadband<S>;
 template <ControlLaw Term>
 class Deadbanded {
  public:
+  /// The term's signal type.
   using signal_type = typename Term::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
 
+  /// `term` sees σ through `deadband`.
   Deadbanded(Term term, Deadband<scalar_type> deadband)
       : term_(std::move(term)), deadband_(deadband) {}
 
+  /// The term's output for σ_db.
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
     return term_.output(shaped(s));
   }
+  /// Advances the term with σ_db (and the total applied control).
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     term_.advance(shaped(s), u_applied);
   }
@@ -72,6 +83,7 @@ class Deadbanded {
   {
     return term_.output_channel(shaped(s), i);
   }
+  /// Channel i of `advance` (ChannelwiseLaw): the term's kernel on σ_db,i.
   template <ChannelValue L>
   void advance_channel(const Sample<L>& s, L u_applied, int i)
     requires LawKernel<Term, L>
@@ -79,9 +91,12 @@ class Deadbanded {
     term_.advance_channel(shaped(s), u_applied, i);
   }
 
+  /// Resets the term.
   void reset() { term_.reset(); }
 
+  /// The wrapped term.
   [[nodiscard]] const Term& term() const noexcept { return term_; }
+  /// The deadband.
   [[nodiscard]] const Deadband<scalar_type>& deadband() const noexcept { return deadband_; }
 
  private:
@@ -94,6 +109,7 @@ class Deadbanded {
   Deadband<scalar_type> deadband_;
 };
 
+/// Deduces the term type.
 template <class Term, class S>
 Deadbanded(Term, Deadband<S>) -> Deadbanded<Term>;
 

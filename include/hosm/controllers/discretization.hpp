@@ -29,7 +29,7 @@
 ///     is not robust to unmodeled fast dynamics: behind the actuator of eq. (17) it chatters
 ///     (examples/law_comparison), where the plain `ImplicitEuler` does not.
 ///     It needs `advance` to see the control really applied (the SampledController protocol).
-/// Equations: docs/equations.md#implicit-euler, docs/equations.md#one-step-disturbance-estimate.
+/// Equations: `docs/equations.md#implicit-euler`, `docs/equations.md#one-step-disturbance-estimate`.
 
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -40,23 +40,32 @@ namespace hosm {
 
 /// Forward (explicit) Euler: u_k from σ_k, states advanced with σ_k. The default everywhere.
 struct ExplicitEuler {
+  /// Evaluates the law at σ_k (no per-sample solve).
   static constexpr bool implicit = false;
+  /// No disturbance estimate.
   static constexpr bool estimates_disturbance = false;
+  /// The policy's name in CSV files and tables.
   static constexpr const char* name = "explicit_euler";
 };
 
 /// Backward (implicit) Euler on the nominal model σ̃_{k+1} = σ_k + T·u_k (f unknown, taken 0):
 /// the set-valued sign of σ̃_{k+1} solved exactly each sample (Acary & Brogliato 2010).
 struct ImplicitEuler {
+  /// Solves the set-valued law at the predicted σ̃_{k+1}.
   static constexpr bool implicit = true;
+  /// Nominal model without a disturbance estimate.
   static constexpr bool estimates_disturbance = false;
+  /// The policy's name in CSV files and tables.
   static constexpr const char* name = "implicit_euler";
 };
 
 /// Backward Euler on σ̃_{k+1} = σ_k + T·(f̂_k + u_k), f̂_k = (σ_k − σ_{k−1})/T − u_{k−1}.
 struct ImplicitEulerWithDisturbanceEstimate {
+  /// Solves the set-valued law at the predicted σ̃_{k+1}.
   static constexpr bool implicit = true;
+  /// Adds the one-step estimate f̂_k to the prediction.
   static constexpr bool estimates_disturbance = true;
+  /// The policy's name in CSV files and tables.
   static constexpr const char* name = "implicit_euler_disturbance_estimate";
 };
 
@@ -74,6 +83,7 @@ concept Discretization = requires {
 template <Signal V, Discretization D>
 class OneStepDisturbanceEstimate {
  public:
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
   /// f̂_k from σ_k and the previous sample; 0 before the first advance.
@@ -97,6 +107,7 @@ class OneStepDisturbanceEstimate {
       (void)u_applied;
     }
   }
+  /// Forgets the previous sample (f̂ = 0 until the next advance).
   void reset() noexcept {
     sigma_prev_ = zero_signal<V>();
     u_prev_ = zero_signal<V>();

@@ -2,7 +2,7 @@
 /// @file
 /// Disturbance compensation, eq. (11): the term −f̂_smooth, from a disturbance observer and a
 /// low-pass filter on its estimate.
-/// Equations: docs/equations.md#eq-11, docs/equations.md#order-of-operations.
+/// Equations: `docs/equations.md#eq-11`, `docs/equations.md#order-of-operations`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/sample.hpp"
@@ -14,7 +14,7 @@
 namespace hosm {
 
 /// u = −f̂_smooth, with f̂ from `Observer` (eq. 12/15) and f̂_smooth = `LowPass` applied to f̂
-/// (eq. 13/16). Order within a sample (docs/equations.md#order-of-operations):
+/// (eq. 13/16). Order within a sample (`docs/equations.md#order-of-operations`):
 ///  output: f̂_k = observer.estimate(σ_k); f̂_smooth,k = filter.output() (prior state);
 ///          return −f̂_smooth,k;
 ///  advance: filter.advance(f̂_k, T); observer.advance(σ_k, u_applied, T), where u_applied
@@ -24,18 +24,23 @@ template <DisturbanceObserver Observer, Filter LowPass>
   requires std::same_as<typename Observer::signal_type, typename LowPass::signal_type>
 class DisturbanceCompensation {
  public:
+  /// The observer's signal type.
   using signal_type = typename Observer::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
 
+  /// `observer` estimates f̂ (eq. 12/15), `filter` smooths it into f̂_smooth (eq. 13/16).
   DisturbanceCompensation(Observer observer, LowPass filter)
       : observer_(std::move(observer)), filter_(std::move(filter)) {}
 
+  /// −f̂_smooth,k: caches f̂_k = observer.estimate(σ_k) and the filter's prior output.
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
     f_hat_ = observer_.estimate(s.sigma);
     f_smooth_ = filter_.output();
     return signal_type(-f_smooth_);
   }
 
+  /// Advances the filter with f̂_k, then the observer with σ_k and the total applied control.
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     filter_.advance(f_hat_, s.period);
     observer_.advance(s.sigma, u_applied, s.period);
@@ -62,6 +67,7 @@ class DisturbanceCompensation {
     observer_.advance_channel(s.sigma, u_applied, s.period, i);
   }
 
+  /// Resets observer and filter; the cached f̂ and f̂_smooth = 0.
   void reset() {
     observer_.reset();
     filter_.reset();
@@ -73,7 +79,9 @@ class DisturbanceCompensation {
   [[nodiscard]] const signal_type& estimate() const noexcept { return f_hat_; }
   /// f̂_smooth,k of the last output.
   [[nodiscard]] const signal_type& smooth_estimate() const noexcept { return f_smooth_; }
+  /// The observer.
   [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
+  /// The low-pass filter.
   [[nodiscard]] const LowPass& filter() const noexcept { return filter_; }
 
  private:
@@ -83,6 +91,7 @@ class DisturbanceCompensation {
   signal_type f_smooth_ = zero_signal<signal_type>();
 };
 
+/// Deduces the observer and filter types.
 template <class O, class F>
 DisturbanceCompensation(O, F) -> DisturbanceCompensation<O, F>;
 

@@ -3,7 +3,7 @@
 /// The classical first-order sliding-mode law u = −ρ·sign(σ) (Utkin 1977), with its
 /// discretization chosen at compile time: explicit (the digital-chattering baseline) or implicit
 /// (Acary & Brogliato 2010, chattering-free).
-/// Equations: docs/equations.md#first-order-smc, docs/equations.md#implicit-euler.
+/// Equations: `docs/equations.md#first-order-smc`, `docs/equations.md#implicit-euler`.
 
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/core/config_error.hpp"
@@ -35,15 +35,21 @@ namespace hosm {
 template <Signal V, Discretization D = ExplicitEuler>
 class FirstOrderSMC {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The discretization policy (ExplicitEuler, ImplicitEuler, ImplicitEulerWithDisturbanceEstimate).
   using discretization_type = D;
 
+  /// Precondition: ρ finite and > 0 (else std::invalid_argument).
   explicit FirstOrderSMC(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho) noexcept {
     return config::positive("FirstOrderSMC", "rho", rho);
   }
 
+  /// Explicit: −ρ·sign(σ_k); implicit: the projection −ρ·sat((σ_k + T·f̂_k)/(ρT)), f̂_k = 0 for ImplicitEuler.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     if constexpr (!D::implicit) {
       return V(-rho_ * sign(s.sigma));
@@ -57,11 +63,14 @@ class FirstOrderSMC {
       });
     }
   }
+  /// Records σ_k and u_applied for the one-step estimate (nothing for the other policies).
   void advance(const Sample<V>& s, const V& u_applied) noexcept {
     estimate_.advance(s, u_applied);
   }
+  /// Forgets the one-step estimate's previous sample.
   void reset() noexcept { estimate_.reset(); }
 
+  /// ρ, the switching gain (units of u).
   [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
 
  private:
@@ -69,6 +78,7 @@ class FirstOrderSMC {
   OneStepDisturbanceEstimate<V, D> estimate_{};
 };
 
+/// Deduces the scalar type from the gain (ExplicitEuler).
 template <std::floating_point S>
 FirstOrderSMC(S) -> FirstOrderSMC<S>;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Moreno's generalized super-twisting algorithm (GSTA): super-twisting with added linear terms.
-/// Equations: docs/equations.md#generalized-super-twisting.
+/// Equations: `docs/equations.md#generalized-super-twisting`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -30,14 +30,18 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class GeneralizedSuperTwisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Preconditions k1, k2, μ1 > 0, μ2 ≥ 0 (else std::invalid_argument); `clamp` limits I.
   GeneralizedSuperTwisting(scalar_type k1, scalar_type k2, scalar_type mu1, scalar_type mu2,
                            Clamp clamp = Clamp{})
       : k1_(k1), k2_(k2), mu1_(mu1), mu2_(mu2), clamp_(clamp) {
     enforce(check(k1, k2, mu1, mu2, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type k1, scalar_type k2, scalar_type mu1,
                                           scalar_type mu2, const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("GeneralizedSuperTwisting", "k1", k1),
@@ -57,19 +61,26 @@ class GeneralizedSuperTwisting {
              (scalar_type{1.5} * mu1_ * mu2_) * sig_half(sigma) + (mu2_ * mu2_) * sigma);
   }
 
+  /// u_k = −k1·φ1(σ_k) − k2·I_k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return V(-k1_ * phi1(s.sigma) - k2_ * integral_);
   }
+  /// I_{k+1} = clamp(I_k + T·φ2(σ_k)).
   void advance(const Sample<V>& s, const V&) noexcept {
     integral_ = clamp_(V(integral_ + s.period * phi2(s.sigma)));
   }
+  /// I = 0.
   void reset() noexcept { integral_ = zero_signal<V>(); }
 
   /// I = ∫φ2(σ)dτ.
   [[nodiscard]] const V& integral() const noexcept { return integral_; }
+  /// k1, the gain on φ1.
   [[nodiscard]] scalar_type k1() const noexcept { return k1_; }
+  /// k2, the gain on ∫φ2.
   [[nodiscard]] scalar_type k2() const noexcept { return k2_; }
+  /// μ1, the weight of ⌊σ⌉^½ in φ1.
   [[nodiscard]] scalar_type mu1() const noexcept { return mu1_; }
+  /// μ2, the weight of σ in φ1.
   [[nodiscard]] scalar_type mu2() const noexcept { return mu2_; }
 
  private:
@@ -81,8 +92,10 @@ class GeneralizedSuperTwisting {
   V integral_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 GeneralizedSuperTwisting(S, S, S, S) -> GeneralizedSuperTwisting<S>;
+/// Deduces the scalar type and the clamp.
 template <std::floating_point S, class Clamp>
 GeneralizedSuperTwisting(S, S, S, S, Clamp) -> GeneralizedSuperTwisting<S, Clamp>;
 

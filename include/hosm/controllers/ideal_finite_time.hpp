@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The ideal finite-time law of eq. (3), for a known disturbance: u = −f(σ, t) − ρ·sig(σ)^½.
-/// Equations: docs/equations.md#eq-3.
+/// Equations: `docs/equations.md#eq-3`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
@@ -20,22 +20,30 @@ namespace hosm {
 template <Signal V, class KnownDisturbance>
 class IdealFiniteTime {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Precondition: ρ finite and > 0 (else std::invalid_argument); `f` the known disturbance.
   IdealFiniteTime(scalar_type rho, KnownDisturbance f) : rho_(rho), f_(std::move(f)) {
     enforce(check(rho, f_));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho, const KnownDisturbance&) noexcept {
     return config::positive("IdealFiniteTime", "rho", rho);
   }
 
+  /// u_k = −f(σ_k, t_k) − ρ·sig(σ_k)^½.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return V(-f_(s.sigma, s.time) - rho_ * sig_half(s.sigma));
   }
+  /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
+  /// Stateless: nothing to reset.
   void reset() noexcept {}
 
+  /// ρ.
   [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
 
  private:
@@ -43,6 +51,7 @@ class IdealFiniteTime {
   KnownDisturbance f_;
 };
 
+/// Deduces the scalar type and the disturbance callable.
 template <std::floating_point S, class F>
 IdealFiniteTime(S, F) -> IdealFiniteTime<S, F>;
 

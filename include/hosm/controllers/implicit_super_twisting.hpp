@@ -3,7 +3,7 @@
 /// The implicit (backward-Euler) discretization of the super-twisting law (Brogliato, Polyakov &
 /// Efimov 2020), solved in closed form at each sample, and `DiscreteSuperTwisting<V, D>`, which
 /// picks the explicit `SuperTwisting` or this class at compile time.
-/// Equations: docs/equations.md#implicit-super-twisting.
+/// Equations: `docs/equations.md#implicit-super-twisting`.
 
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/controllers/super_twisting.hpp"
@@ -62,14 +62,19 @@ template <Signal V, class Clamp = NoIntegralClamp, Discretization D = ImplicitEu
   requires(D::implicit)
 class ImplicitSuperTwisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The implicit discretization policy (ImplicitEuler or ImplicitEulerWithDisturbanceEstimate).
   using discretization_type = D;
 
+  /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
   ImplicitSuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("ImplicitSuperTwisting", "rho1", rho1),
@@ -77,11 +82,13 @@ class ImplicitSuperTwisting {
                                clamp.check());
   }
 
+  /// u_k = −ρ1·sig(σ̃_{k+1})^½ − ρ0·w_{k+1}, from the implicit solve at sample k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     const Solution x = solve(s);
     return V(-rho1_ * sig_half(x.sigma_next) - rho0_ * x.w_next);
   }
 
+  /// w_{k+1} from the implicit solve; the one-step estimate (if any) records σ_k and u_applied.
   void advance(const Sample<V>& s, const V& u_applied) noexcept {
     w_ = solve(s).w_next;
     estimate_.advance(s, u_applied);
@@ -91,6 +98,7 @@ class ImplicitSuperTwisting {
   /// band): what the implicit step drives σ to.
   [[nodiscard]] V predicted_sigma(const Sample<V>& s) const noexcept { return solve(s).sigma_next; }
 
+  /// w = 0; the one-step estimate forgets the previous sample.
   void reset() noexcept {
     w_ = zero_signal<V>();
     estimate_.reset();
@@ -98,7 +106,9 @@ class ImplicitSuperTwisting {
 
   /// w = ∫s dτ, the integral state (v = −ρ0·w).
   [[nodiscard]] const V& integral() const noexcept { return w_; }
+  /// ρ1, the gain on sig(σ)^½.
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+  /// ρ0, the gain on the integral of the sign.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
  private:
@@ -128,8 +138,10 @@ class ImplicitSuperTwisting {
   OneStepDisturbanceEstimate<V, D> estimate_{};
 };
 
+/// Deduces the scalar type from the gains (ImplicitEuler).
 template <std::floating_point S>
 ImplicitSuperTwisting(S, S) -> ImplicitSuperTwisting<S>;
+/// Deduces the scalar type and the clamp (ImplicitEuler).
 template <std::floating_point S, class Clamp>
 ImplicitSuperTwisting(S, S, Clamp) -> ImplicitSuperTwisting<S, Clamp>;
 

@@ -2,7 +2,7 @@
 /// @file
 /// The linear term −k·σ of eqs. (14), (18), (19), "to compensate mostly for the initial
 /// condition" (paper, Section VII).
-/// Equations: docs/equations.md#linear-term.
+/// Equations: `docs/equations.md#linear-term`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/sample.hpp"
@@ -16,17 +16,23 @@ namespace hosm {
 template <Signal V>
 class Linear {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Precondition: k finite and > 0 (else std::invalid_argument).
   explicit Linear(scalar_type k) : k_(k) { enforce(check(k)); }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type k) noexcept {
     return config::positive("Linear", "k", k);
   }
 
+  /// u_k = −k·σ_k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return output_by_channel(*this, s);
   }
+  /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
 
   /// Channels i… of `output` (ChannelwiseLaw; L a scalar channel or Lanes).
@@ -34,16 +40,20 @@ class Linear {
   [[nodiscard]] L output_channel(const Sample<L>& s, int) const noexcept {
     return L(-k_) * s.sigma;
   }
+  /// Stateless: nothing to advance.
   template <ChannelValue L>
   void advance_channel(const Sample<L>&, L, int) noexcept {}
+  /// Stateless: nothing to reset.
   void reset() noexcept {}
 
+  /// k.
   [[nodiscard]] scalar_type gain() const noexcept { return k_; }
 
  private:
   scalar_type k_;
 };
 
+/// Deduces the scalar type from the gain.
 template <std::floating_point S>
 Linear(S) -> Linear<S>;
 

@@ -3,7 +3,7 @@
 /// A control law made into a discrete-time controller with a sample period T: the adapter
 /// between the laws of the paper (which hold gains and states) and a sampled-data loop or a
 /// user's own real-time loop.
-/// Equations: docs/equations.md#sampled-data-loop, docs/equations.md#order-of-operations.
+/// Equations: `docs/equations.md#sampled-data-loop`, `docs/equations.md#order-of-operations`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -47,8 +47,11 @@ namespace hosm {
 template <ControlLaw Law>
 class SampledController {
  public:
+  /// The control law.
   using law_type = Law;
+  /// The law's signal type.
   using signal_type = typename Law::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
 
   /// Consecutive samples with finite σ and non-finite output after which the law's states
@@ -69,6 +72,7 @@ class SampledController {
     enforce(check(law_, sample_period, max_abs_sigma));
   }
 
+  /// The check the constructor enforces (T finite and > 0, max_abs_sigma > 0), without throwing.
   [[nodiscard]] static ConfigStatus check(
       const Law&, scalar_type sample_period,
       scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity()) noexcept {
@@ -135,8 +139,11 @@ class SampledController {
     law_resets_ = 0;
   }
 
+  /// T [s].
   [[nodiscard]] scalar_type sample_period() const noexcept { return period_; }
+  /// The plausible range of |σ_i| (+Inf: only non-finite σ is a fault).
   [[nodiscard]] scalar_type max_abs_sigma() const noexcept { return max_abs_sigma_; }
+  /// k, the index of the sample about to be (or being) processed.
   [[nodiscard]] std::int64_t sample_index() const noexcept { return index_; }
   /// t_k = k·T of the sample about to be (or being) processed.
   [[nodiscard]] scalar_type time() const noexcept {

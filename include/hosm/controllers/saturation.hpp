@@ -3,7 +3,7 @@
 /// Actuator saturation, applied between a controller's output and its advance, so that every
 /// state of the controller (the disturbance observer's σ̂, the integrals) is advanced with the
 /// control that really reached the plant.
-/// Equations: docs/equations.md#anti-windup.
+/// Equations: `docs/equations.md#anti-windup`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -22,25 +22,31 @@ namespace hosm {
 template <std::floating_point S>
 class Saturation {
  public:
+  /// The scalar type of the limit.
   using scalar_type = S;
 
+  /// Precondition: limit finite and > 0 (else std::invalid_argument).
   explicit Saturation(S limit) : limit_(limit) { enforce(check(limit)); }
+  /// The check of `limit` that the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(S limit) noexcept {
     return config::positive("Saturation", "limit", limit);
   }
 
+  /// clamp(u, −limit, limit), channel by channel.
   template <Signal V>
   [[nodiscard]] V operator()(const V& u) const noexcept {
     const auto l = static_cast<scalar_of<V>>(limit_);
     return clamp_channels(u, -l, l);
   }
 
+  /// The limit, in the units of u.
   [[nodiscard]] S limit() const noexcept { return limit_; }
 
  private:
   S limit_;
 };
 
+/// Deduces the scalar type from the limit.
 template <std::floating_point S>
 Saturation(S) -> Saturation<S>;
 
@@ -52,10 +58,14 @@ Saturation(S) -> Saturation<S>;
 template <Controller C>
 class Saturated {
  public:
+  /// The wrapped controller's type.
   using controller_type = C;
+  /// The scalar type of one channel.
   using scalar_type = typename C::scalar_type;
+  /// The wrapped controller's signal type.
   using signal_type = typename C::signal_type;
 
+  /// Saturates `controller`'s control with `saturation`.
   Saturated(C controller, Saturation<scalar_type> saturation)
       : controller_(std::move(controller)), saturation_(saturation) {}
   /// For try_make: both parts were validated when they were built.
@@ -63,19 +73,25 @@ class Saturated {
     return config::ok;
   }
 
+  /// sat(c.output(σ_k)).
   [[nodiscard]] signal_type output(const signal_type& sigma) {
     return saturation_(controller_.output(sigma));
   }
+  /// Advances the wrapped controller with sat(u_applied), the control that reached the plant.
   void advance(const signal_type& sigma, const signal_type& u_applied) {
     controller_.advance(sigma, saturation_(u_applied));
   }
+  /// Resets the wrapped controller.
   void reset() { controller_.reset(); }
 
+  /// T of the wrapped controller [s].
   [[nodiscard]] scalar_type sample_period() const noexcept { return controller_.sample_period(); }
+  /// k of the wrapped controller.
   [[nodiscard]] std::int64_t sample_index() const noexcept { return controller_.sample_index(); }
 
   /// The wrapped controller, read-only (its law, states and fault counters).
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
+  /// The saturation.
   [[nodiscard]] const Saturation<scalar_type>& saturation() const noexcept { return saturation_; }
 
  private:
@@ -83,6 +99,7 @@ class Saturated {
   Saturation<scalar_type> saturation_;
 };
 
+/// Deduces the controller type.
 template <class C, class S>
 Saturated(C, Saturation<S>) -> Saturated<C>;
 

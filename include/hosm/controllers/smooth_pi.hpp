@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The paper's smooth nonlinear PI law, eq. (7): u = −α1·sig(σ)^½ − α0·∫sig(σ)^⅓dτ.
-/// Equations: docs/equations.md#eq-7, docs/equations.md#theorem.
+/// Equations: `docs/equations.md#eq-7`, `docs/equations.md#theorem`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -22,22 +22,28 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class SmoothPI {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Preconditions α1, α0 > 0 (else std::invalid_argument); `clamp` limits I.
   SmoothPI(scalar_type alpha1, scalar_type alpha0, Clamp clamp = Clamp{})
       : alpha1_(alpha1), alpha0_(alpha0), clamp_(clamp) {
     enforce(check(alpha1, alpha0, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type alpha1, scalar_type alpha0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("SmoothPI", "alpha1", alpha1),
                                config::positive("SmoothPI", "alpha0", alpha0), clamp.check());
   }
 
+  /// u_k = −α1·sig(σ_k)^½ − α0·I_k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return output_by_channel(*this, s);
   }
+  /// I_{k+1} = I_k + T·sig(σ_k)^⅓, then the clamp.
   void advance(const Sample<V>& s, const V& u_applied) noexcept {
     advance_by_channel(*this, s, u_applied);
   }
@@ -55,13 +61,16 @@ class SmoothPI {
     apply_clamp(clamp_, integral);
     store_channels(integral_, i, integral);
   }
+  /// I = 0.
   void reset() noexcept { integral_ = zero_signal<V>(); }
 
   /// I = ∫|σ|^⅓·sign(σ)dτ, the integral state.
   [[nodiscard]] const V& integral() const noexcept { return integral_; }
   /// x2 = −α0·I, the second state of the Theorem's proof (eq. 8).
   [[nodiscard]] V x2() const noexcept { return V(-alpha0_ * integral_); }
+  /// α1, the proportional gain on sig(σ)^½.
   [[nodiscard]] scalar_type alpha1() const noexcept { return alpha1_; }
+  /// α0, the gain on ∫sig(σ)^⅓dτ.
   [[nodiscard]] scalar_type alpha0() const noexcept { return alpha0_; }
 
  private:
@@ -71,8 +80,10 @@ class SmoothPI {
   V integral_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 SmoothPI(S, S) -> SmoothPI<S>;
+/// Deduces the scalar type and the clamp.
 template <std::floating_point S, class Clamp>
 SmoothPI(S, S, Clamp) -> SmoothPI<S, Clamp>;
 

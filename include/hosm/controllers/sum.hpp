@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Composition of control laws: the terms of eqs. (11), (14), (18), (19) added at compile time.
-/// Equations: docs/equations.md#eq-11, docs/equations.md#eq-14, docs/equations.md#eq-18,
-/// docs/equations.md#eq-19.
+/// Equations: `docs/equations.md#eq-11`, `docs/equations.md#eq-14`, `docs/equations.md#eq-18`,
+/// `docs/equations.md#eq-19`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/lanes.hpp"
@@ -31,11 +31,16 @@ template <ControlLaw First, ControlLaw... Rest>
   requires(std::same_as<typename First::signal_type, typename Rest::signal_type> && ...)
 class LawSum {
  public:
+  /// The signal type shared by every term.
   using signal_type = typename First::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
+  /// The number of terms.
   static constexpr std::size_t size = 1 + sizeof...(Rest);
 
+  /// The terms, added left to right.
   explicit LawSum(First first, Rest... rest) : terms_(std::move(first), std::move(rest)...) {}
+  /// The terms, from a tuple (how `+` flattens nested sums).
   explicit LawSum(std::tuple<First, Rest...> terms) : terms_(std::move(terms)) {}
 
   /// True when every term has a channel kernel (ChannelwiseLaw): for a vector signal the
@@ -49,6 +54,7 @@ class LawSum {
                                 (LawKernel<First, widest_lane<scalar_type>> && ... &&
                                  LawKernel<Rest, widest_lane<scalar_type>>);
 
+  /// u_k = Σ_i term_i.output(s), left to right.
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
       return fused_output(s);
@@ -63,6 +69,7 @@ class LawSum {
     }
   }
 
+  /// Advances every term, in order, with the same sample and the same total applied control.
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
       for_each_lane_block<signal_type, lanes>([&]<class L>(int i) {
@@ -95,6 +102,7 @@ class LawSum {
     std::apply([&](auto&... term) { (term.advance_channel(s, u_applied, i), ...); }, terms_);
   }
 
+  /// Resets every term.
   void reset() {
     std::apply([](auto&... term) { (term.reset(), ...); }, terms_);
   }
@@ -104,6 +112,7 @@ class LawSum {
   [[nodiscard]] const auto& term() const noexcept {
     return std::get<I>(terms_);
   }
+  /// Every term, read-only.
   [[nodiscard]] const std::tuple<First, Rest...>& terms() const noexcept { return terms_; }
 
  private:

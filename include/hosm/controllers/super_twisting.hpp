@@ -2,7 +2,7 @@
 /// @file
 /// Levant's super-twisting law, eq. (6): u = −ρ1·sig(σ)^½ − ρ0·∫sign(σ)dτ
 /// (the paper's comparison law, eq. 19, adds −10σ).
-/// Equations: docs/equations.md#eq-6, docs/equations.md#eq-19.
+/// Equations: `docs/equations.md#eq-6`, `docs/equations.md#eq-19`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -21,22 +21,28 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class SuperTwisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
   SuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("SuperTwisting", "rho1", rho1),
                                config::positive("SuperTwisting", "rho0", rho0), clamp.check());
   }
 
+  /// u_k = −ρ1·sig(σ_k)^½ − ρ0·w_k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return output_by_channel(*this, s);
   }
+  /// w_{k+1} = w_k + T·sign(σ_k), then the clamp.
   void advance(const Sample<V>& s, const V& u_applied) noexcept {
     advance_by_channel(*this, s, u_applied);
   }
@@ -54,11 +60,14 @@ class SuperTwisting {
     apply_clamp(clamp_, w);
     store_channels(w_, i, w);
   }
+  /// w = 0.
   void reset() noexcept { w_ = zero_signal<V>(); }
 
   /// w = ∫sign(σ)dτ, the integral state.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
+  /// ρ1, the gain on sig(σ)^½.
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+  /// ρ0, the gain on ∫sign(σ)dτ.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
  private:
@@ -68,8 +77,10 @@ class SuperTwisting {
   V w_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 SuperTwisting(S, S) -> SuperTwisting<S>;
+/// Deduces the scalar type and the clamp.
 template <std::floating_point S, class Clamp>
 SuperTwisting(S, S, Clamp) -> SuperTwisting<S, Clamp>;
 

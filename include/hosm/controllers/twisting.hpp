@@ -3,7 +3,7 @@
 /// Levant's twisting algorithm (Levant 1993), with dσ/dt from a robust exact differentiator,
 /// and `Integrated<Law>`, which applies a law to du/dt: the standard way (Levant 1993) to use a
 /// second-order algorithm on a relative-degree-one plant such as the paper's eq. (1).
-/// Equations: docs/equations.md#twisting, docs/equations.md#integrated.
+/// Equations: `docs/equations.md#twisting`, `docs/equations.md#integrated`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -40,33 +40,45 @@ template <Signal V, DerivativeEstimator Diff = LevantDifferentiator<V, 1>>
   requires std::same_as<typename Diff::signal_type, V>
 class Twisting {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The estimator of dσ/dt (a DerivativeEstimator).
   using differentiator_type = Diff;
 
+  /// Gains r1 > r2 > 0 (else std::invalid_argument) and the differentiator of σ.
   Twisting(scalar_type r1, scalar_type r2, Diff differentiator)
       : r1_(r1), r2_(r2), diff_(std::move(differentiator)) {
     enforce(check(r1, r2));
   }
+  /// The gain check the constructor enforces (r2 > 0, r1 > r2), without throwing.
   [[nodiscard]] static ConfigStatus check(scalar_type r1, scalar_type r2) noexcept {
     return config::first_error(
         config::positive("Twisting", "r2", r2), config::finite("Twisting", "r1", r1),
         config::require(r1 > r2, "Twisting", "r1", static_cast<double>(r1), "> r2"));
   }
+  /// The constructor's argument list check, for `try_make<Twisting>(r1, r2, diff)`.
   [[nodiscard]] static ConfigStatus check(scalar_type r1, scalar_type r2, const Diff&) noexcept {
     return check(r1, r2);
   }
 
+  /// u_k = −r1·sign(σ_k) − r2·sign(ŝ_k), ŝ_k the differentiator's prior estimate of dσ/dt.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     return V(-r1_ * sign(s.sigma) - r2_ * sign(V(diff_.estimate(1))));
   }
+  /// Feeds σ_k to the differentiator (moves it to sample k+1).
   void advance(const Sample<V>& s, const V&) noexcept { diff_.advance(s.sigma, s.period); }
+  /// Resets the differentiator.
   void reset() noexcept { diff_.reset(); }
 
   /// The estimate of dσ/dt at the current sample.
   [[nodiscard]] V sigma_dot() const noexcept { return V(diff_.estimate(1)); }
+  /// The differentiator.
   [[nodiscard]] const Diff& differentiator() const noexcept { return diff_; }
+  /// r1, the gain on sign(σ).
   [[nodiscard]] scalar_type r1() const noexcept { return r1_; }
+  /// r2, the gain on sign(dσ/dt).
   [[nodiscard]] scalar_type r2() const noexcept { return r2_; }
 
  private:
@@ -75,6 +87,7 @@ class Twisting {
   Diff diff_;
 };
 
+/// Deduces the signal type from the gains and the differentiator.
 template <std::floating_point S, class D>
 Twisting(S, S, D) -> Twisting<S, D>;
 
@@ -89,25 +102,32 @@ Twisting(S, S, D) -> Twisting<S, D>;
 template <ControlLaw Law, class Clamp = NoIntegralClamp>
 class Integrated {
  public:
+  /// The inner law's signal type.
   using signal_type = typename Law::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
+  /// The inner law, whose output is du/dt.
   using law_type = Law;
 
+  /// Wraps `law`; `clamp` limits the integral w (anti-windup).
   explicit Integrated(Law law, Clamp clamp = Clamp{})
       : law_(std::move(law)), clamp_(clamp) {
     enforce(clamp_.check());
   }
 
+  /// u_k = w_k + T·v_k with v_k = law.output(s) (cached for advance).
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) noexcept(
       noexcept(std::declval<Law&>().output(s))) {
     rate_ = law_.output(s);
     return next(s);
   }
+  /// w_{k+1} = w_k + T·v_k; advances the inner law with its own v_k.
   void advance(const Sample<signal_type>& s, const signal_type&) noexcept(
       noexcept(std::declval<Law&>().advance(s, std::declval<const signal_type&>()))) {
     w_ = next(s);
     law_.advance(s, rate_);
   }
+  /// Resets the inner law; w = v = 0.
   void reset() noexcept(noexcept(std::declval<Law&>().reset())) {
     law_.reset();
     w_ = zero_signal<signal_type>();
@@ -118,6 +138,7 @@ class Integrated {
   [[nodiscard]] const signal_type& integral() const noexcept { return w_; }
   /// v_k, the inner law's output at the last `output` (the commanded du/dt).
   [[nodiscard]] const signal_type& rate() const noexcept { return rate_; }
+  /// The inner law.
   [[nodiscard]] const Law& law() const noexcept { return law_; }
 
  private:
@@ -131,8 +152,10 @@ class Integrated {
   signal_type rate_ = zero_signal<signal_type>();
 };
 
+/// Deduces the wrapped law's type.
 template <class Law>
 Integrated(Law) -> Integrated<Law>;
+/// Deduces the wrapped law's and the clamp's types.
 template <class Law, class Clamp>
 Integrated(Law, Clamp) -> Integrated<Law, Clamp>;
 

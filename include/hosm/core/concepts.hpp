@@ -17,7 +17,7 @@
 /// | ChannelwiseObserver | (a DisturbanceObserver)                         | `o.estimate_channel(sigma_i, i)`, `o.advance_channel(sigma_i, u_i, T, i)` |
 /// | ChannelwiseFilter | (a Filter)                                        | `f.output_channel<L>(i)`, `f.advance_channel(input_i, T, i)` |
 ///
-/// The two-phase protocol of a discrete-time controller (docs/equations.md#order-of-operations):
+/// The two-phase protocol of a discrete-time controller (`docs/equations.md#order-of-operations`):
 ///  1. `u = c.output(sigma_k)` computes u_k from the current (prior) state and σ_k; it may
 ///     cache intermediate values of sample k (the observer's f̂_k) but does not advance;
 ///  2. `c.advance(sigma_k, u_applied)` moves every state to sample k+1, given the same σ_k and

@@ -18,8 +18,10 @@
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
 #include <stdexcept>
+/// 1 when the translation unit is compiled with exceptions (enforce() throws), else 0.
 #define HOSM_HAS_EXCEPTIONS 1
 #else
+/// 1 when the translation unit is compiled with exceptions (enforce() throws), else 0.
 #define HOSM_HAS_EXCEPTIONS 0
 #endif
 
@@ -28,12 +30,18 @@ namespace hosm {
 /// The outcome of a parameter check: either ok, or which parameter of which component is bad,
 /// its value, and the requirement it breaks. Trivially copyable; all strings are literals.
 struct ConfigStatus {
+  /// The component's name, e.g. "SmoothPI" (nullptr when ok).
   const char* component = nullptr;
+  /// The bad parameter's name, e.g. "alpha1" (nullptr when ok).
   const char* parameter = nullptr;
+  /// The bad value (converted to double).
   double value = 0.0;
+  /// The requirement it breaks, e.g. "finite and > 0".
   const char* requirement = nullptr;
 
+  /// True when no parameter is bad.
   [[nodiscard]] constexpr bool ok() const noexcept { return parameter == nullptr; }
+  /// ok().
   constexpr explicit operator bool() const noexcept { return ok(); }
 
   /// "hosm::SmoothPI: parameter 'alpha1' must be finite and > 0, got -1"
@@ -48,6 +56,7 @@ struct ConfigStatus {
 
 namespace config {
 
+/// The status of a check that passed.
 inline constexpr ConfigStatus ok{};
 
 /// Fails unless value is finite and > 0.
@@ -112,14 +121,22 @@ inline void enforce(const ConfigStatus& status) {
 template <class T>
 class Result {
  public:
+  /// A valid component.
   Result(T value) : value_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  /// The error that prevented building the component.
   Result(ConfigStatus error) : error_(error) {}  // NOLINT(google-explicit-constructor)
 
+  /// True when the component was built.
   [[nodiscard]] bool ok() const noexcept { return value_.has_value(); }
+  /// ok().
   explicit operator bool() const noexcept { return ok(); }
+  /// Why the component could not be built (an ok status when it was).
   [[nodiscard]] const ConfigStatus& error() const noexcept { return error_; }
+  /// The component. Precondition: ok().
   [[nodiscard]] T& value() & noexcept { return *value_; }
+  /// The component. Precondition: ok().
   [[nodiscard]] const T& value() const& noexcept { return *value_; }
+  /// The component, moved out. Precondition: ok().
   [[nodiscard]] T&& value() && noexcept { return std::move(*value_); }
 
  private:

@@ -2,7 +2,7 @@
 /// @file
 /// Anti-windup policies for the integral states of the laws, observers and filters
 /// (the ∫…dτ of eqs. 6, 7, 12, 15, 16).
-/// Equations: docs/equations.md#anti-windup.
+/// Equations: `docs/equations.md#anti-windup`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/lanes.hpp"
@@ -15,10 +15,12 @@ namespace hosm {
 
 /// The default: integral states are not limited (the paper's laws exactly). Costs nothing.
 struct NoIntegralClamp {
+  /// The integral, unchanged.
   template <class V>
   [[nodiscard]] constexpr const V& operator()(const V& integral) const noexcept {
     return integral;
   }
+  /// Always ok (no parameter).
   [[nodiscard]] static constexpr ConfigStatus check() noexcept { return config::ok; }
 };
 
@@ -26,8 +28,10 @@ struct NoIntegralClamp {
 /// long saturation cannot wind the integral up without bound. Precondition: limit > 0.
 template <std::floating_point S>
 struct IntegralClamp {
+  /// The bound on |integral| per channel, finite and > 0.
   S limit;
 
+  /// clamp(integral, −limit, limit), channel by channel.
   template <Signal V>
   [[nodiscard]] V operator()(const V& integral) const noexcept {
     return clamp_channels(integral, -static_cast<scalar_of<V>>(limit),
@@ -39,11 +43,13 @@ struct IntegralClamp {
     using T = lane_scalar<L>;
     return clamp_lanes(integral, -static_cast<T>(limit), static_cast<T>(limit));
   }
+  /// The check of `limit` (finite, > 0), without throwing; the laws enforce it at construction.
   [[nodiscard]] ConfigStatus check() const noexcept {
     return config::positive("IntegralClamp", "limit", limit);
   }
 };
 
+/// Deduces the scalar type from the limit.
 template <std::floating_point S>
 IntegralClamp(S) -> IntegralClamp<S>;
 

@@ -13,7 +13,7 @@
 /// or with HOSM_NO_SIMD defined, `lane_width<S>` is 1 and the kernels run channel by channel
 /// (with the same results). Define HOSM_NO_SIMD for every translation unit of a program or
 /// for none: the two settings give different definitions of the same inline entities.
-/// Equations: the sign and sig of docs/equations.md#notation, lane by lane.
+/// Equations: the sign and sig of `docs/equations.md#notation`, lane by lane.
 
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -25,8 +25,10 @@
 
 #if !defined(HOSM_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64))
 #include <emmintrin.h>
+/// 1 when the SSE2 lanes are compiled in (x86-64, HOSM_NO_SIMD not defined), else 0.
 #define HOSM_SSE2_LANES 1
 #else
+/// 1 when the SSE2 lanes are compiled in (x86-64, HOSM_NO_SIMD not defined), else 0.
 #define HOSM_SSE2_LANES 0
 #endif
 
@@ -83,29 +85,37 @@ struct lane_isa<float> {
 #endif
 }  // namespace detail
 
-/// How many channels of scalar S one Lanes<S> holds (1: no SIMD lanes for S here).
+/// How many channels of scalar S one `Lanes<S>` holds (1: no SIMD lanes for S here).
 template <std::floating_point S>
 inline constexpr int lane_width = detail::lane_isa<S>::width;
 
-/// lane_width<S> adjacent channels of scalar type S, operated on together. Only defined
-/// where lane_width<S> > 1. Arithmetic: +, −, ×, unary −, +=, and a scalar broadcast
+/// `lane_width<S>` adjacent channels of scalar type S, operated on together. Only defined
+/// where `lane_width<S> > 1`. Arithmetic: +, −, ×, unary −, +=, and a scalar broadcast
 /// `Lanes<S>(s)`; the signed powers and sign below; `load`/`store` from/to W consecutive
 /// scalars.
 template <std::floating_point S>
   requires(lane_width<S> > 1)
 struct Lanes {
+  /// The SIMD instruction set wrapper for S.
   using isa = detail::lane_isa<S>;
+  /// The scalar type of one lane.
   using scalar_type = S;
+  /// W, the number of lanes.
   static constexpr int width = lane_width<S>;
 
+  /// The SIMD register holding the W lanes.
   typename isa::reg r;
 
+  /// Every lane +0.
   Lanes() noexcept : r(isa::zero()) {}
+  /// Wraps a register.
   explicit Lanes(typename isa::reg x) noexcept : r(x) {}
   /// Every lane equal to s.
   explicit Lanes(S s) noexcept : r(isa::set1(s)) {}
 
+  /// Loads W consecutive scalars from p (unaligned).
   [[nodiscard]] static Lanes load(const S* p) noexcept { return Lanes(isa::loadu(p)); }
+  /// Stores the W lanes to W consecutive scalars at p (unaligned).
   void store(S* p) const noexcept { isa::storeu(p, r); }
 
   friend Lanes operator+(Lanes a, Lanes b) noexcept { return Lanes(isa::add(a.r, b.r)); }
@@ -113,6 +123,7 @@ struct Lanes {
   friend Lanes operator*(Lanes a, Lanes b) noexcept { return Lanes(isa::mul(a.r, b.r)); }
   /// −x flips the sign bit, as the scalar negation does.
   friend Lanes operator-(Lanes a) noexcept { return Lanes(isa::bit_xor(a.r, sign_bits())); }
+  /// Lane-wise addition.
   Lanes& operator+=(Lanes b) noexcept {
     r = isa::add(r, b.r);
     return *this;
@@ -148,7 +159,7 @@ struct lane_scalar_impl<Lanes<S>> {
 };
 }  // namespace detail
 
-/// The scalar type of a lane value (S for S and for Lanes<S>).
+/// The scalar type of a lane value (S for S and for `Lanes<S>`).
 template <ChannelValue L>
 using lane_scalar = typename detail::lane_scalar_impl<L>::type;
 
@@ -169,7 +180,7 @@ struct widest_lane<S, true> {
 };
 }  // namespace detail
 
-/// Lanes<S> where lanes exist for S, else S itself.
+/// `Lanes<S>` where lanes exist for S, else S itself.
 template <std::floating_point S>
 using widest_lane = typename detail::widest_lane<S>::type;
 

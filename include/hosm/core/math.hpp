@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The small math core of sliding-mode control: `sign` and the signed power
-/// `sig(x)^p = |x|^p · sign(x)` (docs/equations.md#notation), for scalars and, channel by channel,
+/// `sig(x)^p = |x|^p · sign(x)` (`docs/equations.md#notation`), for scalars and, channel by channel,
 /// for fixed-size Eigen vectors.
 
 #include "hosm/core/signal.hpp"
@@ -12,7 +12,7 @@
 
 namespace hosm {
 
-/// sign(x) with sign(0) = 0 (docs/equations.md#notation). NaN maps to 0; the result is exactly
+/// sign(x) with sign(0) = 0 (`docs/equations.md#notation`). NaN maps to 0; the result is exactly
 /// +1, −1 or +0.
 ///
 /// Written so that the only branch is "x ≠ 0" (almost always taken) and the ±1 comes from

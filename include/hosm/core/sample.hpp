@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// What a control law sees at one sample instant.
-/// Equations: docs/equations.md#sampled-data-loop.
+/// Equations: `docs/equations.md#sampled-data-loop`.
 
 #include "hosm/core/lanes.hpp"
 #include "hosm/core/signal.hpp"
@@ -31,11 +31,12 @@ template <class V>
 
 /// The sample k of a discrete-time control law: t_k = k·T, the measured sliding variable
 /// σ_k = σ(t_k), and the sample period T that the law's forward-Euler integrals step with
-/// (docs/equations.md#sampled-data-loop). Built by `SampledController`, read by control laws.
+/// (`docs/equations.md#sampled-data-loop`). Built by `SampledController`, read by control laws.
 /// V is a Signal, or for a channel kernel a lane value (a scalar channel or `Lanes`).
 template <class V>
   requires(Signal<V> || LaneType<V>)
 struct Sample {
+  /// The scalar type of one channel (also for a lane value).
   using scalar_type = typename detail::sample_scalar<V>::type;
   std::int64_t index = 0;               ///< k
   scalar_type time{0};                  ///< t_k = k·T [s]

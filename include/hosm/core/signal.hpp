@@ -3,7 +3,7 @@
 /// Channel types: a sliding variable is either one scalar or a fixed-size Eigen column
 /// vector, one independent channel per row (the paper's "m independent first-order dynamics"
 /// after the diagonalization method, Section II).
-/// Equations: docs/equations.md#eq-1 (one channel per sliding variable).
+/// Equations: `docs/equations.md#eq-1` (one channel per sliding variable).
 
 #include <Eigen/Core>
 
@@ -32,14 +32,19 @@ concept Signal = std::floating_point<V> || detail::is_fixed_column<V>::value;
 /// Associated types of a Signal: its scalar type and channel count.
 template <Signal V>
 struct signal_traits {
+  /// The scalar type (the signal itself).
   using scalar_type = V;
+  /// One channel.
   static constexpr int channels = 1;
 };
 
+/// Associated types of a fixed-size Eigen column vector: its Scalar and its row count.
 template <Signal V>
   requires(!std::floating_point<V>)
 struct signal_traits<V> {
+  /// The Eigen vector's Scalar.
   using scalar_type = typename V::Scalar;
+  /// Its number of rows, fixed at compile time.
   static constexpr int channels = V::RowsAtCompileTime;
 };
 
@@ -125,6 +130,7 @@ template <Signal V, class F>
 [[nodiscard]] constexpr V map_channels(const V& v, F&& f) noexcept(noexcept(f(scalar_of<V>{}))) {
   return f(v);
 }
+/// The same for a vector signal, channel by channel.
 template <Signal V, class F>
   requires(!std::floating_point<V>)
 [[nodiscard]] constexpr V map_channels(const V& v, F&& f) noexcept(noexcept(f(scalar_of<V>{}))) {
@@ -140,6 +146,7 @@ template <Signal V, class F>
 [[nodiscard]] constexpr V generate_channels(F&& f) noexcept(noexcept(f(0))) {
   return f(0);
 }
+/// The same for a vector signal: channel i = f(i).
 template <Signal V, class F>
   requires(!std::floating_point<V>)
 [[nodiscard]] constexpr V generate_channels(F&& f) noexcept(noexcept(f(0))) {
@@ -161,6 +168,7 @@ template <Signal V, class F>
     noexcept(f(scalar_of<V>{}, scalar_of<V>{}))) {
   return f(a, b);
 }
+/// The same for two vector signals, channel by channel.
 template <Signal V, class F>
   requires(!std::floating_point<V>)
 [[nodiscard]] constexpr V map_channels(const V& a, const V& b, F&& f) noexcept(

@@ -41,7 +41,7 @@
 ///
 /// (The λ_n column is the recursive-form sequence 1.1, 1.5, 2, 3, 5, 7, 10, 12 of Levant 2018;
 /// Levant 2003 gave 1.1, 1.5, 2, 3, 5, 8 for the recursive form, n ≤ 5.)
-/// Equations: docs/equations.md#levant-differentiator, docs/equations.md#levant-gains.
+/// Equations: `docs/equations.md#levant-differentiator`, `docs/equations.md#levant-gains`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
@@ -57,13 +57,17 @@ namespace hosm {
 /// Sampling policy: Livne & Levant (2014) homogeneous discrete differentiator, explicit Euler
 /// plus the Taylor terms Σ_{j≥2} T^j/j!·z_{i+j}. The default.
 struct HomogeneousDiscrete {
+  /// Add the Taylor terms.
   static constexpr bool taylor_terms = true;
+  /// The policy's name in CSV files and tables.
   static constexpr const char* name = "homogeneous_discrete";
 };
 
 /// Sampling policy: plain explicit Euler at the sample period, z_{k+1} = z_k + T·ż(t_k).
 struct ExplicitEulerSampling {
+  /// No Taylor terms.
   static constexpr bool taylor_terms = false;
+  /// The policy's name in CSV files and tables.
   static constexpr const char* name = "explicit_euler";
 };
 
@@ -119,11 +123,17 @@ template <Signal V, int N, class Sampling = HomogeneousDiscrete>
   requires(N >= 1 && N <= 7)
 class LevantDifferentiator {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// The sampling policy.
   using sampling_type = Sampling;
+  /// N, the highest derivative estimated.
   static constexpr int order = N;
+  /// λ_0 … λ_N.
   using lambda_array = std::array<scalar_type, N + 1>;
+  /// z_0 … z_N.
   using state_array = std::array<V, N + 1>;
 
   /// The standard gains of `levant_lambdas<N>()`.
@@ -142,9 +152,11 @@ class LevantDifferentiator {
     reset();
   }
 
+  /// The check of L (finite, > 0) the one-argument constructor enforces, without throwing.
   [[nodiscard]] static ConfigStatus check(scalar_type lipschitz) noexcept {
     return config::positive("LevantDifferentiator", "lipschitz", lipschitz);
   }
+  /// The check of L and of every λ_i (finite, > 0), without throwing.
   [[nodiscard]] static ConfigStatus check(scalar_type lipschitz,
                                           const lambda_array& lambdas) noexcept {
     ConfigStatus s = check(lipschitz);
@@ -192,12 +204,14 @@ class LevantDifferentiator {
   /// Puts every estimate (e.g. the exact derivatives, for tests).
   void set_estimates(const state_array& z) noexcept { z_ = z; }
 
+  /// L, the bound on |f^{(N+1)}|.
   [[nodiscard]] scalar_type lipschitz() const noexcept { return lipschitz_; }
   /// λ_i. Precondition: 0 ≤ i ≤ N.
   [[nodiscard]] scalar_type lambda(int i) const noexcept { return lambdas_[idx(i)]; }
   /// k_i = λ_{N−i}·L^{(i+1)/(N+1)}, the gain of the correction of ż_i. Precondition: 0 ≤ i ≤ N.
   [[nodiscard]] scalar_type gain(int i) const noexcept { return gains_[idx(i)]; }
 
+  /// The table gains of `levant_lambdas<N>()` in scalar_type.
   [[nodiscard]] static lambda_array standard_lambdas() noexcept {
     const auto table = levant_lambdas<N>();
     lambda_array out{};

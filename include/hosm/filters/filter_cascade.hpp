@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Two filters in series, and the paper's cascade of eq. (16): f̂_smooth = z1.
-/// Equations: docs/equations.md#eq-13, docs/equations.md#eq-16.
+/// Equations: `docs/equations.md#eq-13`, `docs/equations.md#eq-16`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"
@@ -21,14 +21,19 @@ template <Filter First, Filter Second>
   requires std::same_as<typename First::signal_type, typename Second::signal_type>
 class FilterCascade {
  public:
+  /// The signal type of both stages.
   using signal_type = typename First::signal_type;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
 
+  /// `first`, then `second` fed with its output.
   FilterCascade(First first, Second second)
       : first_(std::move(first)), second_(std::move(second)) {}
 
+  /// y_k, the second stage's output from its prior state.
   [[nodiscard]] decltype(auto) output() const noexcept { return second_.output(); }
 
+  /// Steps both stages from their prior states: second with first's prior output, first with `input`.
   void advance(const signal_type& input, scalar_type T) noexcept {
     second_.advance(first_.output(), T);
     first_.advance(input, T);
@@ -50,12 +55,15 @@ class FilterCascade {
     first_.advance_channel(input, T, i);
   }
 
+  /// Resets both stages.
   void reset() noexcept {
     first_.reset();
     second_.reset();
   }
 
+  /// The first stage.
   [[nodiscard]] const First& first() const noexcept { return first_; }
+  /// The second stage.
   [[nodiscard]] const Second& second() const noexcept { return second_; }
 
  private:
@@ -68,6 +76,7 @@ class FilterCascade {
 template <Signal V>
 using PaperFilterCascade = FilterCascade<SuperTwistingFilter<V>, NonlinearManifoldFilter<V>>;
 
+/// The cascade of eq. (16) with the paper's gains (the stages' defaults).
 template <Signal V>
 [[nodiscard]] PaperFilterCascade<V> paper_filter_cascade() {
   return {SuperTwistingFilter<V>{}, NonlinearManifoldFilter<V>{}};

@@ -2,7 +2,7 @@
 /// @file
 /// Stage 2 of the paper's low-pass filter cascade, eq. (16): a filter on a nonlinear dynamic
 /// sliding manifold J (the paper's ref. [18]).
-/// Equations: docs/equations.md#eq-16-stage-2.
+/// Equations: `docs/equations.md#eq-16-stage-2`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -16,7 +16,7 @@ namespace hosm {
 /// z1 tracks its input z3 through the manifold J (eq. 16, with the paper's c = 0.2,
 /// k1 = 10, k2 = 5):
 ///   J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ,  dz1/dt = z2 + k1·sig(J)^½,  dz2/dt = k2·sign(J).
-/// Reconstruction: signs +k1, +k2 (docs/equations.md#eq-16): a super-twisting on J drives
+/// Reconstruction: signs +k1, +k2 (`docs/equations.md#eq-16`): a super-twisting on J drives
 /// J → 0 in finite time, and on J = 0, d(z3 − z1)/dt = −c·sig(z3 − z1)^⅔, so z1 reaches z3
 /// in finite time too.
 /// Forward Euler at T with d_k = x_k − z1_k, J_k = d_k + c·q_k:
@@ -25,15 +25,19 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class NonlinearManifoldFilter {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// c, k1, k2 > 0 (defaults eq. 16's 0.2, 10, 5; else std::invalid_argument); `clamp` limits z2 and q.
   NonlinearManifoldFilter(scalar_type manifold_gain = scalar_type(0.2),
                           scalar_type k1 = scalar_type(10), scalar_type k2 = scalar_type(5),
                           Clamp clamp = Clamp{})
       : c_(manifold_gain), k1_(k1), k2_(k2), clamp_(clamp) {
     enforce(check(manifold_gain, k1, k2, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type manifold_gain, scalar_type k1,
                                           scalar_type k2, const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(
@@ -42,8 +46,10 @@ class NonlinearManifoldFilter {
         config::positive("NonlinearManifoldFilter", "k2", k2), clamp.check());
   }
 
+  /// y_k = z1_k, from the prior state (f̂_smooth,k in the paper's cascade).
   [[nodiscard]] const V& output() const noexcept { return z1_; }
 
+  /// One forward-Euler step of z1, z2 and q with the input x_k = z3_k.
   void advance(const V& input, scalar_type T) noexcept {
     for_each_channel<V>([&](int i) { advance_channel(channel(input, i), T, i); });
   }
@@ -73,6 +79,7 @@ class NonlinearManifoldFilter {
     store_channels(q_, i, q_next);
   }
 
+  /// z1 = z2 = q = 0, and the cached J = 0.
   void reset() noexcept {
     z1_ = zero_signal<V>();
     z2_ = zero_signal<V>();
@@ -100,6 +107,7 @@ class NonlinearManifoldFilter {
   V manifold_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 NonlinearManifoldFilter(S, S, S) -> NonlinearManifoldFilter<S>;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Stage 1 of the paper's low-pass filter cascade, eq. (16): a super-twisting filter.
-/// Equations: docs/equations.md#eq-16-stage-1.
+/// Equations: `docs/equations.md#eq-16-stage-1`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -19,14 +19,18 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class SuperTwistingFilter {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// λ1, λ0 > 0 (defaults eq. 16's 1.5 and 2; else std::invalid_argument); `clamp` limits w.
   SuperTwistingFilter(scalar_type lambda1 = scalar_type(1.5), scalar_type lambda0 = scalar_type(2),
                       Clamp clamp = Clamp{})
       : lambda1_(lambda1), lambda0_(lambda0), clamp_(clamp) {
     enforce(check(lambda1, lambda0, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type lambda1, scalar_type lambda0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("SuperTwistingFilter", "lambda1", lambda1),
@@ -34,8 +38,10 @@ class SuperTwistingFilter {
                                clamp.check());
   }
 
+  /// y_k = z3_k, from the prior state.
   [[nodiscard]] const V& output() const noexcept { return z3_; }
 
+  /// One forward-Euler step of z3 and w with the input x_k (the observer's f̂_k).
   void advance(const V& input, scalar_type T) noexcept {
     for_each_channel<V>([&](int i) { advance_channel(channel(input, i), T, i); });
   }
@@ -58,6 +64,7 @@ class SuperTwistingFilter {
     store_channels(w_, i, w_next);
   }
 
+  /// z3 = w = 0.
   void reset() noexcept {
     z3_ = zero_signal<V>();
     w_ = zero_signal<V>();
@@ -76,6 +83,7 @@ class SuperTwistingFilter {
   V w_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 SuperTwistingFilter(S, S) -> SuperTwistingFilter<S>;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The super-twisting disturbance observer of eqs. (12) and (15).
-/// Equations: docs/equations.md#eq-12, docs/equations.md#eq-15.
+/// Equations: `docs/equations.md#eq-12`, `docs/equations.md#eq-15`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/integral_clamp.hpp"
@@ -25,14 +25,18 @@ namespace hosm {
 template <Signal V, class Clamp = NoIntegralClamp>
 class SuperTwistingObserver {
  public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
   using signal_type = V;
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// Gains ρ1, ρ0 > 0 (default eq. 15's 3 and 4; else std::invalid_argument); `clamp` limits w.
   SuperTwistingObserver(scalar_type rho1 = scalar_type{3}, scalar_type rho0 = scalar_type{4},
                         Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(config::positive("SuperTwistingObserver", "rho1", rho1),
@@ -75,6 +79,7 @@ class SuperTwistingObserver {
     store_channels(w_, i, w);
   }
 
+  /// σ̂ = w = 0, and the cached e and f̂ = 0.
   void reset() noexcept {
     sigma_hat_ = zero_signal<V>();
     w_ = zero_signal<V>();
@@ -90,7 +95,9 @@ class SuperTwistingObserver {
   [[nodiscard]] const V& error() const noexcept { return error_; }
   /// w = ∫sign(e)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
+  /// ρ1, the gain on sig(e)^½.
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+  /// ρ0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
  private:
@@ -103,8 +110,10 @@ class SuperTwistingObserver {
   V f_hat_ = zero_signal<V>();
 };
 
+/// Deduces the scalar type from the gains.
 template <std::floating_point S>
 SuperTwistingObserver(S, S) -> SuperTwistingObserver<S>;
+/// Deduces the scalar type and the clamp.
 template <std::floating_point S, class Clamp>
 SuperTwistingObserver(S, S, Clamp) -> SuperTwistingObserver<S, Clamp>;
 

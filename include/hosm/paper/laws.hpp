@@ -2,7 +2,7 @@
 /// @file
 /// The control laws of the paper's Section VII, each as one declaration composed from hosm's
 /// policies. Every gain is the paper's.
-/// Equations: docs/equations.md#eq-14, docs/equations.md#eq-18, docs/equations.md#eq-19.
+/// Equations: `docs/equations.md#eq-14`, `docs/equations.md#eq-18`, `docs/equations.md#eq-19`.
 
 #include "hosm/controllers/deadband.hpp"
 #include "hosm/controllers/disturbance_compensation.hpp"
@@ -21,6 +21,7 @@ namespace hosm::paper {
 template <Signal V>
 using PaperCompensation = DisturbanceCompensation<SuperTwistingObserver<V>, PaperFilterCascade<V>>;
 
+/// The −f̂_smooth term of eqs. (14) and (18): observer (15) and cascade (16).
 template <Signal V>
 [[nodiscard]] PaperCompensation<V> paper_compensation() {
   return {SuperTwistingObserver<V>{scalar_of<V>(3), scalar_of<V>(4)}, paper_filter_cascade<V>()};
@@ -50,10 +51,13 @@ template <Signal V>
   return Linear<V>{S(10)} + SuperTwisting<V>{S(1.05), S(1.4)};
 }
 
+/// The law type of eq. (14).
 template <Signal V>
 using Eq14Law = decltype(eq14_law<V>());
+/// The law type of eq. (18).
 template <Signal V>
 using Eq18Law = decltype(eq18_law<V>());
+/// The law type of eq. (19).
 template <Signal V>
 using Eq19Law = decltype(eq19_law<V>());
 
@@ -62,10 +66,12 @@ template <Signal V>
 [[nodiscard]] SampledController<Eq14Law<V>> eq14(scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq14_law<V>(), T};
 }
+/// The eq. (18) controller at sample period T (throws std::invalid_argument on a bad T).
 template <Signal V>
 [[nodiscard]] SampledController<Eq18Law<V>> eq18(scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq18_law<V>(), T};
 }
+/// The eq. (19) controller at sample period T (throws std::invalid_argument on a bad T).
 template <Signal V>
 [[nodiscard]] SampledController<Eq19Law<V>> eq19(scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq19_law<V>(), T};
@@ -79,11 +85,13 @@ template <Signal V>
     scalar_of<V> T = scalar_of<V>(1e-3)) {
   return try_make<SampledController<Eq14Law<V>>>(eq14_law<V>(), T);
 }
+/// try_eq14 for eq. (18).
 template <Signal V>
 [[nodiscard]] Result<SampledController<Eq18Law<V>>> try_eq18(
     scalar_of<V> T = scalar_of<V>(1e-3)) {
   return try_make<SampledController<Eq18Law<V>>>(eq18_law<V>(), T);
 }
+/// try_eq14 for eq. (19).
 template <Signal V>
 [[nodiscard]] Result<SampledController<Eq19Law<V>>> try_eq19(
     scalar_of<V> T = scalar_of<V>(1e-3)) {

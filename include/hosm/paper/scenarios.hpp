@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The numerical experiments of the paper's Section VII as named scenarios
-/// (docs/equations.md#scenarios), one function that runs a scenario into a recorded trace, the
-/// measures of docs/equations.md#measures computed from that trace, the T-sweep of the accuracy
+/// (`docs/equations.md#scenarios`), one function that runs a scenario into a recorded trace, the
+/// measures of `docs/equations.md#measures` computed from that trace, the T-sweep of the accuracy
 /// order, and the paper's claims checked against the measures. The examples `paper_figures`
 /// and `accuracy_order` and the claim tests (tests/paper/test_scenarios.cpp) all go through
 /// this header, so an executable and a test measure exactly the same thing.
@@ -39,7 +39,7 @@
 
 namespace hosm::paper {
 
-/// The scenarios: the four of the paper's Section VII (docs/equations.md#scenarios) and the first-order
+/// The scenarios: the four of the paper's Section VII (`docs/equations.md#scenarios`) and the first-order
 /// law of eq. (4) as the contrast of the accuracy-order sweep (Section III).
 enum class Scenario {
   smooth,                   ///< eq. 14 + observer 15 + filter 16, no actuator (Figs. 1–3)
@@ -52,6 +52,7 @@ enum class Scenario {
 /// What a scenario is: its command-line name, law, actuator, the paper's run length and the
 /// figures it reproduces.
 struct ScenarioInfo {
+  /// Which scenario.
   Scenario id;
   std::string_view name;      ///< the name used on the command line and in the CSV files
   std::string_view law;       ///< the control law, by the paper's equation numbers
@@ -89,6 +90,7 @@ inline constexpr std::array<Scenario, 3> accuracy_scenarios{
 /// The sample periods of the accuracy-order sweep, {4, 2, 1, 0.5, 0.25}·10⁻³ s (τ = T/100).
 inline constexpr std::array<double, 5> accuracy_sweep_periods{4e-3, 2e-3, 1e-3, 0.5e-3, 0.25e-3};
 
+/// The table entry of scenario `s`.
 [[nodiscard]] constexpr const ScenarioInfo& info(Scenario s) noexcept {
   return scenario_table[static_cast<std::size_t>(s)];
 }
@@ -138,7 +140,9 @@ template <std::floating_point S = double>
 /// (f̂_smooth,k, eq. 16) are empty for laws without the observer.
 template <std::floating_point S>
 struct ScenarioTrace {
+  /// The scenario that was run.
   Scenario scenario = Scenario::smooth;
+  /// T, sub-steps, tf and σ(0) of the run.
   RunSettings<S> settings{};
   std::string_view integrator;  ///< "euler" or "rk4"
   std::vector<S> t;             ///< t_k = k·T
@@ -149,11 +153,13 @@ struct ScenarioTrace {
   std::vector<S> f_hat;         ///< f̂_k
   std::vector<S> f_hat_smooth;  ///< f̂_smooth,k
 
+  /// K, the number of samples.
   [[nodiscard]] std::size_t size() const noexcept { return t.size(); }
+  /// True when the law has the observer and filter (f_hat and f_hat_smooth are recorded).
   [[nodiscard]] bool has_estimate() const noexcept { return !f_hat_smooth.empty(); }
 };
 
-/// The measures of docs/equations.md#measures for one trace (all over the second half,
+/// The measures of `docs/equations.md#measures` for one trace (all over the second half,
 /// t_k ∈ [tf/2, tf], by the rule of hosm/analysis/steady_state.hpp).
 template <std::floating_point S>
 struct ScenarioMetrics {
@@ -163,7 +169,7 @@ struct ScenarioMetrics {
   std::optional<S> max_abs_estimation_error;  ///< max |f − f̂_smooth|, laws with the observer
 };
 
-/// The chattering cutoff of docs/equations.md#chattering [Hz].
+/// The chattering cutoff of `docs/equations.md#chattering` [Hz].
 inline constexpr double chattering_cutoff_hz = 50.0;
 
 namespace detail {
@@ -294,10 +300,11 @@ template <std::floating_point S>
   return m;
 }
 
-/// One scenario's accuracy over a sweep of T (docs/equations.md#accuracy-order), τ = T/N
+/// One scenario's accuracy over a sweep of T (`docs/equations.md#accuracy-order`), τ = T/N
 /// with the same N throughout, tf and σ(0) the paper's.
 template <std::floating_point S>
 struct AccuracySweep {
+  /// The scenario swept.
   Scenario scenario = Scenario::smooth;
   std::vector<S> periods;        ///< T_i
   std::vector<S> max_abs_sigma;  ///< max |σ| over the second half at T_i
@@ -346,6 +353,7 @@ template <class Integ = Euler, std::floating_point S = double>
 /// How a measured value must compare with its bound.
 enum class Relation { less, less_equal, greater, greater_equal };
 
+/// "<", "<=", ">" or ">=".
 [[nodiscard]] constexpr std::string_view symbol(Relation r) noexcept {
   switch (r) {
     case Relation::less: return "<";
@@ -356,6 +364,7 @@ enum class Relation { less, less_equal, greater, greater_equal };
   return "?";
 }
 
+/// `measured` compared with `bound` by `r`.
 [[nodiscard]] constexpr bool holds(double measured, Relation r, double bound) noexcept {
   switch (r) {
     case Relation::less: return measured < bound;
@@ -373,16 +382,22 @@ struct ClaimCheck {
   std::string_view figures;     ///< where the paper shows it
   std::string_view paper_says;  ///< the paper's statement (Section VII, "Discussion")
   std::string_view measure;     ///< what is measured
+  /// The measured value.
   double measured;
+  /// How it must compare with the bound.
   Relation relation;
+  /// The bound (the repository's quantitative reading of the claim).
   double bound;
+  /// True when the measured value respects the bound.
   [[nodiscard]] bool pass() const noexcept { return holds(measured, relation, bound); }
 };
 
 /// A scenario's measures, as handed to paper_claims.
 template <std::floating_point S>
 struct ScenarioOutcome {
+  /// The scenario.
   Scenario scenario;
+  /// Its measures.
   ScenarioMetrics<S> metrics;
 };
 

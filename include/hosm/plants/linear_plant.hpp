@@ -2,7 +2,7 @@
 /// @file
 /// A scalar linear plant dx/dt = a·x + b·u, whose zero-order-hold discretization is known in
 /// closed form; the reference for the loop's hold and integrator tests.
-/// Equations: the hold of docs/equations.md#zoh, checked against an exact solution.
+/// Equations: the hold of `docs/equations.md#zoh`, checked against an exact solution.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/signal.hpp"
@@ -16,15 +16,21 @@ namespace hosm {
 template <Signal V>
 class LinearPlant {
  public:
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// x.
   using state_type = V;
+  /// u_act.
   using input_type = V;
+  /// σ = x.
   using output_type = V;
 
+  /// Preconditions: a, b and every channel of x0 finite (else std::invalid_argument).
   LinearPlant(scalar_type a, scalar_type b, V x0) : a_(a), b_(b), x0_(x0) {
     enforce(check(a, b, x0));
   }
 
+  /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type a, scalar_type b, const V& x0) noexcept {
     ConfigStatus s = config::first_error(config::finite("LinearPlant", "a", a),
                                          config::finite("LinearPlant", "b", b));
@@ -33,10 +39,13 @@ class LinearPlant {
     return s;
   }
 
+  /// x(0) = x0.
   [[nodiscard]] V initial_state() const noexcept { return x0_; }
+  /// dx/dt = a·x + b·u.
   [[nodiscard]] V derivative(scalar_type, const V& x, const V& u) const noexcept {
     return V(a_ * x + b_ * u);
   }
+  /// σ = x.
   [[nodiscard]] V output(scalar_type, const V& x) const noexcept { return x; }
 
   /// The exact zero-order-hold transition over one period T.

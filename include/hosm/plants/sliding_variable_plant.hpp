@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The paper's plant, eq. (1): the dynamics of one sliding variable, dσ/dt = f(σ, t) + u_act.
-/// Equations: docs/equations.md#eq-1, docs/equations.md#disturbance.
+/// Equations: `docs/equations.md#eq-1`, `docs/equations.md#disturbance`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/signal.hpp"
@@ -12,10 +12,11 @@
 
 namespace hosm {
 
-/// The disturbance of every simulation in the paper (Section II, docs/equations.md#disturbance):
+/// The disturbance of every simulation in the paper (Section II, `docs/equations.md#disturbance`):
 /// f(σ, t) = exp(σ) − 1 + sin t, channel by channel. [choice] "eσ –1" read as e^σ − 1,
 /// which vanishes at σ = 0. |df/dt| = |e^σ·dσ/dt + cos t|, about 1 near σ = 0.
 struct PaperDisturbance {
+  /// e^σ − 1 + sin t, channel by channel.
   template <Signal V>
   [[nodiscard]] V operator()(const V& sigma, scalar_of<V> t) const noexcept {
     const scalar_of<V> s = std::sin(t);
@@ -25,6 +26,7 @@ struct PaperDisturbance {
 
 /// No disturbance, f = 0 (the setting of the Theorem, Section V).
 struct ZeroDisturbance {
+  /// 0.
   template <Signal V>
   [[nodiscard]] V operator()(const V&, scalar_of<V>) const noexcept {
     return zero_signal<V>();
@@ -37,9 +39,13 @@ struct ZeroDisturbance {
 template <Signal V, class Disturbance = PaperDisturbance>
 class SlidingVariablePlant {
  public:
+  /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
+  /// σ, the plant's state.
   using state_type = V;
+  /// u_act.
   using input_type = V;
+  /// σ, measured exactly.
   using output_type = V;
 
   /// Precondition: every channel of sigma0 finite (else std::invalid_argument).
@@ -49,6 +55,7 @@ class SlidingVariablePlant {
     enforce(check(sigma0));
   }
 
+  /// The check of σ(0) (every channel finite) the constructor enforces, without throwing.
   [[nodiscard]] static ConfigStatus check(const V& sigma0, const Disturbance& = {}) noexcept {
     for (int i = 0; i < channels_of<V>; ++i) {
       const ConfigStatus s = config::finite("SlidingVariablePlant", "sigma0", channel(sigma0, i));
@@ -57,10 +64,13 @@ class SlidingVariablePlant {
     return config::ok;
   }
 
+  /// σ(0).
   [[nodiscard]] V initial_state() const noexcept { return sigma0_; }
+  /// dσ/dt = f(σ, t) + u_act (eq. 1).
   [[nodiscard]] V derivative(scalar_type t, const V& sigma, const V& u_act) const noexcept {
     return V(f_(sigma, t) + u_act);
   }
+  /// σ: the state is measured exactly.
   [[nodiscard]] V output(scalar_type, const V& sigma) const noexcept { return sigma; }
 
   /// f(σ, t), the "equivalent control" term the observer estimates.
@@ -71,8 +81,10 @@ class SlidingVariablePlant {
   Disturbance f_;
 };
 
+/// σ(0) given: the paper's disturbance.
 template <std::floating_point S>
 SlidingVariablePlant(S) -> SlidingVariablePlant<S, PaperDisturbance>;
+/// σ(0) and a disturbance callable given.
 template <std::floating_point S, class F>
 SlidingVariablePlant(S, F) -> SlidingVariablePlant<S, F>;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The continuous state that the sub-step integrator advances: plant and actuator together.
-/// Equations: docs/equations.md#integrators.
+/// Equations: `docs/equations.md#integrators`.
 
 #include "hosm/core/concepts.hpp"
 
@@ -23,7 +23,9 @@ struct NoState {
 /// Plant state and actuator state, integrated jointly on each sub-step.
 template <class XP, class XA>
 struct JointState {
+  /// The plant's state.
   XP plant;
+  /// The actuator's state.
   XA actuator;
 
   friend JointState operator+(const JointState& a, const JointState& b) {

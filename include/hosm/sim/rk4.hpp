@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Classical fourth-order Runge–Kutta sub-step, the alternative to the paper's Euler.
-/// Equations: docs/equations.md#integrators.
+/// Equations: `docs/equations.md#integrators`.
 
 #include <concepts>
 
@@ -10,9 +10,12 @@ namespace hosm {
 /// Classical RK4. Global order 4. Under a zero-order hold every stage sees the same held
 /// input (the caller's rhs closes over it), so the hold stays exact.
 struct RK4 {
+  /// Global order of accuracy.
   static constexpr int order = 4;
+  /// The integrator's name in CSV files and tables.
   static constexpr const char* name = "rk4";
 
+  /// One classical RK4 step of size h from (t, x).
   template <class Rhs, class X, std::floating_point S>
   [[nodiscard]] static X step(const Rhs& rhs, S t, const X& x, S h) {
     const S half = h / S{2};

@@ -2,7 +2,7 @@
 /// @file
 /// The sampled-data loop of the paper's Section VII: a discrete-time controller, a zero-order
 /// hold, an actuator and a continuous plant integrated with N fixed sub-steps per sample.
-/// Equations: docs/equations.md#sampled-data-loop, docs/equations.md#zoh.
+/// Equations: `docs/equations.md#sampled-data-loop`, `docs/equations.md#zoh`.
 
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/core/concepts.hpp"
@@ -23,20 +23,26 @@ namespace hosm {
 /// References are valid only during the callback.
 template <class Loop>
 struct LoopSample {
+  /// The loop's scalar type.
   using scalar_type = typename Loop::scalar_type;
   std::int64_t index;                                ///< k
   scalar_type time;                                  ///< t_k = k·T
   const typename Loop::output_type& sigma;           ///< σ_k, what the controller saw
   const typename Loop::signal_type& u;               ///< u_k, held on [t_k, t_{k+1})
   typename Loop::plant_input_type u_act;             ///< actuator output at t_k
+  /// The plant (its parameters, e.g. a disturbance to evaluate at t_k).
   const typename Loop::plant_type& plant;
+  /// The plant's state x(t_k).
   const typename Loop::plant_state_type& plant_state;
+  /// The actuator's state at t_k (EmptyState for the ideal actuator).
   const typename Loop::actuator_state_type& actuator_state;
+  /// The controller, between output and advance: its cached values belong to sample k.
   const typename Loop::controller_type& controller;
 };
 
 /// Observer that records nothing.
 struct NoRecording {
+  /// Does nothing.
   template <class Sample>
   constexpr void operator()(const Sample&) const noexcept {}
 };
@@ -47,7 +53,7 @@ struct NoRecording {
 /// same held u_k). The controller never runs inside the right-hand side.
 ///
 /// At t = 0 the controller sees σ(0) from the plant's initial state, with all of its own
-/// states at their initial values (docs/equations.md#initial-conditions: σ(0) = 1, states 0); the first
+/// states at their initial values (`docs/equations.md#initial-conditions`: σ(0) = 1, states 0); the first
 /// control u_0 is held over [0, T).
 ///
 /// The continuous parts never see the controller's internals, and the controller sees the
@@ -66,16 +72,27 @@ template <Plant P, Controller C, Actuator A = IdealActuator<typename C::signal_t
            std::same_as<typename P::scalar_type, typename C::scalar_type>
 class SampledDataLoop {
  public:
+  /// The plant P.
   using plant_type = P;
+  /// The controller C.
   using controller_type = C;
+  /// The actuator A.
   using actuator_type = A;
+  /// The sub-step integrator (Euler or RK4).
   using integrator_type = Integ;
+  /// The scalar type shared by plant and controller.
   using scalar_type = typename C::scalar_type;
+  /// The controller's signal type (what it outputs, and what it reads as σ).
   using signal_type = typename C::signal_type;
+  /// The plant's measured output σ.
   using output_type = typename P::output_type;
+  /// What the plant takes as input: the actuator's output u_act.
   using plant_input_type = typename P::input_type;
+  /// The plant's continuous state.
   using plant_state_type = typename P::state_type;
+  /// The actuator's continuous state.
   using actuator_state_type = typename A::state_type;
+  /// Plant and actuator state, integrated jointly on each sub-step.
   using state_type = JointState<plant_state_type, actuator_state_type>;
 
   /// Precondition: substeps ≥ 1 (else std::invalid_argument).
@@ -88,10 +105,12 @@ class SampledDataLoop {
     enforce(check(substeps));
   }
 
+  /// The loop with the ideal actuator (u_act = u_held). Precondition: substeps ≥ 1.
   SampledDataLoop(P plant, C controller, int substeps)
     requires std::same_as<A, IdealActuator<signal_type>>
       : SampledDataLoop(std::move(plant), std::move(controller), A{}, substeps) {}
 
+  /// The check of `substeps` (≥ 1) that the constructors enforce, without throwing.
   [[nodiscard]] static ConfigStatus check(int substeps) noexcept {
     return config::require(substeps >= 1, "SampledDataLoop", "substeps",
                            static_cast<double>(substeps), ">= 1");
@@ -101,6 +120,7 @@ class SampledDataLoop {
   [[nodiscard]] static ConfigStatus check(const P&, const C&, const A&, int substeps) noexcept {
     return check(substeps);
   }
+  /// The check of the ideal-actuator constructor's argument list, for `try_make`.
   [[nodiscard]] static ConfigStatus check(const P&, const C&, int substeps) noexcept
     requires std::same_as<A, IdealActuator<signal_type>>
   {
@@ -155,16 +175,25 @@ class SampledDataLoop {
     k_ = 0;
   }
 
+  /// The index k of the next sample.
   [[nodiscard]] std::int64_t sample_index() const noexcept { return k_; }
+  /// t_k = k·T of the next sample, from the integer counter.
   [[nodiscard]] scalar_type time() const noexcept {
     return static_cast<scalar_type>(k_) * controller_.sample_period();
   }
+  /// N, the integrator sub-steps per sample (τ = T/N).
   [[nodiscard]] int substeps() const noexcept { return substeps_; }
+  /// The plant's state at the current time.
   [[nodiscard]] const plant_state_type& plant_state() const noexcept { return x_.plant; }
+  /// The actuator's state at the current time.
   [[nodiscard]] const actuator_state_type& actuator_state() const noexcept { return x_.actuator; }
+  /// The plant.
   [[nodiscard]] const P& plant() const noexcept { return plant_; }
+  /// The controller.
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
+  /// The controller, mutable (e.g. to read and reset its fault counters).
   [[nodiscard]] C& controller() noexcept { return controller_; }
+  /// The actuator.
   [[nodiscard]] const A& actuator() const noexcept { return actuator_; }
 
  private:

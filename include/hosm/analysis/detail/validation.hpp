@@ -8,7 +8,7 @@
 /// Built without exceptions, the message is printed and the program aborts instead.
 /// Composite measures validate with their own name and then call unchecked kernels, so a
 /// message never names an inner function the caller did not call.
-/// Internal to the measures of docs/equations.md#measures (no equation of its own).
+/// Internal to the measures of `docs/equations.md#measures` (no equation of its own).
 
 #include <charconv>
 #include <concepts>

@@ -25,10 +25,10 @@
 
 #if !defined(HOSM_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64))
 #include <emmintrin.h>
-/// 1 when the SSE2 lanes are compiled in (x86-64, HOSM_NO_SIMD not defined), else 0.
+/// 1 when the SSE2 lanes are compiled in (SSE2 available, HOSM_NO_SIMD not defined), else 0.
 #define HOSM_SSE2_LANES 1
 #else
-/// 1 when the SSE2 lanes are compiled in (x86-64, HOSM_NO_SIMD not defined), else 0.
+/// 1 when the SSE2 lanes are compiled in (SSE2 available, HOSM_NO_SIMD not defined), else 0.
 #define HOSM_SSE2_LANES 0
 #endif
 

@@ -191,3 +191,20 @@ TEST_CASE("try_make returns the error without throwing, or the component", "[cor
     CHECK(good.value().gain == 1.0);
   }
 }
+
+TEST_CASE("value() of an error Result throws the error instead of being undefined",
+          "[core][config]") {
+  auto made = hosm::try_make<hosm::SmoothPI<double>>(-1.0, 5.0);
+  REQUIRE_FALSE(made.ok());
+  const std::string message = "hosm::SmoothPI: parameter 'alpha1' must be finite and > 0, got -1";
+  CHECK_THROWS_MATCHES(made.value(), std::invalid_argument, MessageMatches(Catch::Matchers::Equals(message)));
+  const auto& as_const = made;
+  CHECK_THROWS_AS(as_const.value(), std::invalid_argument);
+  CHECK_THROWS_AS(std::move(made).value(), std::invalid_argument);
+
+  // A Result built from an ok status still holds no value: value() fails all the same.
+  hosm::Result<hosm::SmoothPI<double>> empty{hosm::config::ok};
+  CHECK_FALSE(empty.ok());
+  CHECK_FALSE(empty.error().ok());
+  CHECK_THROWS_WITH(empty.value(), ContainsSubstring("hosm::Result"));
+}

@@ -15,3 +15,18 @@ endif()
 
 add_test(NAME noexcept_eq14 COMMAND noexcept_eq14)
 set_tests_properties(noexcept_eq14 PROPERTIES LABELS noexcept)
+
+# noexcept_result_value: value() of an error Result aborts (through
+# HOSM_CONFIG_FAILURE_HANDLER) instead of being undefined; exit 0 only on that path.
+add_executable(noexcept_result_value noexcept_result_value.cpp)
+target_link_libraries(noexcept_result_value PRIVATE hosm::hosm)
+hosm_target_warnings(noexcept_result_value)
+if(MSVC OR CMAKE_CXX_COMPILER_FRONTEND_VARIANT STREQUAL "MSVC")
+  target_compile_options(noexcept_result_value PRIVATE /EHs-c-)
+  target_compile_definitions(noexcept_result_value PRIVATE _HAS_EXCEPTIONS=0)
+else()
+  target_compile_options(noexcept_result_value PRIVATE -fno-exceptions)
+endif()
+add_test(NAME noexcept_result_value COMMAND noexcept_result_value)
+set_tests_properties(noexcept_result_value PROPERTIES LABELS noexcept
+  PASS_REGULAR_EXPRESSION "aborted, as it must")

@@ -7,6 +7,14 @@
 /// `enforce(check(...))`, which throws `std::invalid_argument` naming the component, the
 /// parameter and its bad value. Code built with `-fno-exceptions` uses `try_make<T>(args...)`,
 /// which runs `T::check(args...)` first and returns a `Result<T>` instead of throwing.
+///
+/// Without exceptions, a failure that cannot be returned (a failing `enforce`, `value()` of an
+/// error `Result`) ends the program through `std::abort()`, after calling
+/// `HOSM_CONFIG_FAILURE_HANDLER(status)` if the program defines that macro (before including
+/// hosm) to a `noexcept` function taking `const hosm::ConfigStatus&`, e.g. to log the status.
+/// That path formats nothing: it links no heap, no `std::string` and no stdio, so firmware
+/// built with `-fno-exceptions` can use `try_make`. The message text (`message()`) is built
+/// only where it is asked for.
 
 #include <cmath>
 #include <cstdio>
@@ -94,32 +102,59 @@ template <class... Statuses>
 
 }  // namespace config
 
-/// Reports a configuration error: throws `std::invalid_argument(status.message())`, or, built
-/// without exceptions, prints the message and aborts (use `try_make` there instead).
-inline void enforce(const ConfigStatus& status) {
-  if (status.ok()) return;
+/// Fails with `status`, which is not ok: throws `std::invalid_argument(status.message())`, or,
+/// built without exceptions, calls `HOSM_CONFIG_FAILURE_HANDLER(status)` when defined and
+/// then `std::abort()` (formatting nothing; see the file comment).
+[[noreturn]] inline void config_failure(const ConfigStatus& status) {
 #if HOSM_HAS_EXCEPTIONS
   throw std::invalid_argument(status.message());
 #else
-  std::fputs(status.message().c_str(), stderr);
-  std::fputc('\n', stderr);
+#ifdef HOSM_CONFIG_FAILURE_HANDLER
+  HOSM_CONFIG_FAILURE_HANDLER(status);
+#else
+  static_cast<void>(status);
+#endif
   std::abort();
 #endif
 }
 
+/// Reports a configuration error: `config_failure(status)` unless the status is ok. Built
+/// without exceptions this aborts; use `try_make` there instead.
+inline void enforce(const ConfigStatus& status) {
+  if (status.ok()) return;
+  config_failure(status);
+}
+
 /// Either a valid component or the status that says why it could not be built.
+///
+/// `value()` of an error Result is a checked failure, never undefined behaviour: it calls
+/// `config_failure(error())`, i.e. throws `std::invalid_argument` naming the bad parameter, or,
+/// built without exceptions, aborts.
 template <class T>
 class Result {
  public:
   Result(T value) : value_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
-  Result(ConfigStatus error) : error_(error) {}  // NOLINT(google-explicit-constructor)
+  /// An error Result. Given an ok status (a caller's mistake: there is no value to hold), it
+  /// still holds an error, so that `value()` fails instead of returning nothing.
+  Result(ConfigStatus error)  // NOLINT(google-explicit-constructor)
+      : error_(error.ok() ? ConfigStatus{"Result", "error", 0.0, "a failed ConfigStatus"}
+                          : error) {}
 
   [[nodiscard]] bool ok() const noexcept { return value_.has_value(); }
   explicit operator bool() const noexcept { return ok(); }
   [[nodiscard]] const ConfigStatus& error() const noexcept { return error_; }
-  [[nodiscard]] T& value() & noexcept { return *value_; }
-  [[nodiscard]] const T& value() const& noexcept { return *value_; }
-  [[nodiscard]] T&& value() && noexcept { return std::move(*value_); }
+  [[nodiscard]] T& value() & {
+    if (!value_) config_failure(error_);
+    return *value_;
+  }
+  [[nodiscard]] const T& value() const& {
+    if (!value_) config_failure(error_);
+    return *value_;
+  }
+  [[nodiscard]] T&& value() && {
+    if (!value_) config_failure(error_);
+    return std::move(*value_);
+  }
 
  private:
   std::optional<T> value_;

@@ -19,6 +19,7 @@ option(HOSM_BUILD_BENCH        "Build the hosm benchmarks (needs google-benchmar
 option(HOSM_WARNINGS_AS_ERRORS "Treat warnings in hosm's own targets as errors"   ${PROJECT_IS_TOP_LEVEL})
 option(HOSM_BENCH_NATIVE       "Compile the benchmarks with -march=native"        OFF)
 option(HOSM_INSTALL            "Generate hosm's install and package-config rules" ON)
+option(HOSM_BUILD_FIRMWARE     "Build the Cortex-M4F firmware (firmware/; the embedded preset)" OFF)
 
 include("${PROJECT_SOURCE_DIR}/cmake/hosmWarnings.cmake")
 include("${PROJECT_SOURCE_DIR}/cmake/hosmDependencies.cmake")
@@ -83,4 +84,10 @@ endif()
 
 if(HOSM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# Bare-metal Cortex-M4F firmware, run under qemu-system-arm (cmake --workflow --preset embedded).
+if(HOSM_BUILD_FIRMWARE)
+  enable_testing()
+  add_subdirectory(firmware)
 endif()

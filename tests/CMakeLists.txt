@@ -183,3 +183,14 @@ foreach(hosm_special_dir IN ITEMS fuzz noexcept)
     add_subdirectory(${hosm_special_dir})
   endif()
 endforeach()
+
+# --- firmware reference (firmware/, the embedded preset): the u the Cortex-M4F firmware is
+# compared with must be this host's float result. firmware_reference reruns the paper's
+# smooth scenario in float and fails unless firmware/reference_sequence.hpp is exactly what
+# it records (regenerate: record_reference --out firmware/reference_sequence.hpp).
+add_executable(record_reference "${PROJECT_SOURCE_DIR}/firmware/record_reference.cpp")
+target_link_libraries(record_reference PRIVATE hosm::hosm)
+hosm_target_warnings(record_reference)
+add_test(NAME firmware_reference
+  COMMAND record_reference --check "${PROJECT_SOURCE_DIR}/firmware/reference_sequence.hpp")
+set_tests_properties(firmware_reference PROPERTIES LABELS firmware)

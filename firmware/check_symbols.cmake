@@ -1,0 +1,36 @@
+# Fails if a firmware ELF links the heap or stdio: operator new, malloc (and newlib's
+# _malloc_r), std::string (basic_string), the printf family (printf, snprintf, ...) or fputs.
+#   cmake -DNM=<arm-none-eabi-nm> -DFIRMWARE=<elf>[;<elf>...] -P check_symbols.cmake
+# It also requires main and Reset_Handler in the symbol table, so an empty or unreadable
+# listing cannot pass.
+foreach(elf IN LISTS FIRMWARE)
+  execute_process(COMMAND "${NM}" -C "${elf}"
+    OUTPUT_VARIABLE symbols RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${NM} ${elf} failed: ${err}")
+  endif()
+  string(REPLACE "\n" ";" lines "${symbols}")
+  foreach(required IN ITEMS main Reset_Handler)
+    set(found FALSE)
+    foreach(line IN LISTS lines)
+      if(line MATCHES " T ${required}$")
+        set(found TRUE)
+      endif()
+    endforeach()
+    if(NOT found)
+      message(FATAL_ERROR "${elf}: symbol '${required}' not found in the nm listing")
+    endif()
+  endforeach()
+  set(bad)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "operator new|malloc|basic_string|printf|fputs")
+      list(APPEND bad "${line}")
+    endif()
+  endforeach()
+  if(bad)
+    list(JOIN bad "\n  " bad_text)
+    message(FATAL_ERROR "${elf} links the heap or stdio:\n  ${bad_text}")
+  endif()
+  list(LENGTH lines n)
+  message(STATUS "${elf}: ${n} symbols, no operator new, malloc, std::string, printf family or fputs")
+endforeach()

@@ -5,14 +5,19 @@
 #
 #   cmake/install-dependencies.sh            build, tests, examples, figures, benchmarks
 #   cmake/install-dependencies.sh --all      also clang/clang-tidy (lint, fuzz), the ARM
-#                                            cross toolchains and QEMU, Doxygen, Python
-#                                            bindings' build dependencies (what .ci/run uses)
+#                                            cross toolchains and QEMU, Catch2 for arm64
+#                                            (below), Doxygen, Python bindings' build
+#                                            dependencies (what .ci/run uses)
 #   cmake/install-dependencies.sh --list     print the package list and exit
 #
 # Idempotent: when every package is present it installs nothing and prints one line.
 # Catch2 v3 on Debian 12 comes from bookworm-backports. If that suite is not configured, the
 # script adds it with the URI of the machine's own Debian source (deb822 .sources or one-line
 # .list), so no mirror host is ever written by this repository.
+# The cross-aarch64 preset needs Catch2 v3 built for arm64; Debian's libcatch2-dev:arm64
+# conflicts with the amd64 one, so --all enables the arm64 architecture in dpkg and unpacks
+# that package (apt-get download + dpkg-deb -x, not installed) into /opt/hosm-cross/aarch64,
+# where cmake/toolchain-aarch64-linux-gnu.cmake looks for it.
 # Run as root, or as a user who can use sudo. Otherwise it prints one line and exits 1,
 # having changed nothing.
 set -euo pipefail
@@ -40,6 +45,9 @@ packages=("${base_packages[@]}")
 if [[ "$group" == all ]]; then
   packages+=("${all_packages[@]}")
 fi
+# Unpacked, not installed (--all): Catch2 v3 for the aarch64 cross build.
+cross_prefix=/opt/hosm-cross/aarch64
+cross_catch2=libcatch2-dev:arm64
 
 if [[ -r /etc/os-release ]]; then
   # shellcheck disable=SC1091
@@ -50,6 +58,7 @@ distro="${ID:-}"
 
 if [[ "$list_only" == 1 ]]; then
   printf '%s\n' "${packages[@]}"
+  [[ "$group" == all ]] && echo "$cross_catch2 (unpacked into $cross_prefix)"
   exit 0
 fi
 
@@ -67,6 +76,17 @@ for p in "${packages[@]}"; do
   if [[ "$p" == catch2 ]]; then catch2_ok catch2 || missing+=("$p")
   else installed "$p" || missing+=("$p"); fi
 done
+
+# The arm64 Catch2 counts as present when its package config is unpacked with a v3 version.
+cross_catch2_ok() {
+  [[ -r "$cross_prefix/usr/lib/cmake/Catch2/Catch2ConfigVersion.cmake" ]] &&
+    grep -Eq 'PACKAGE_VERSION "3\.' "$cross_prefix/usr/lib/cmake/Catch2/Catch2ConfigVersion.cmake"
+}
+need_cross_catch2=0
+if [[ "$group" == all ]] && ! cross_catch2_ok; then
+  need_cross_catch2=1
+  missing+=("$cross_catch2")
+fi
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "hosm dependencies: all ${#packages[@]} packages are present ($group); nothing to install"
@@ -133,6 +153,7 @@ fi
 
 plain=() backported=()
 for p in "${missing[@]}"; do
+  if [[ "$p" == "$cross_catch2" ]]; then continue; fi
   if [[ "$needs_backports" == 1 && "$p" == catch2* ]]; then backported+=("$p"); else plain+=("$p"); fi
 done
 if [[ ${#plain[@]} -gt 0 ]]; then
@@ -140,5 +161,31 @@ if [[ ${#plain[@]} -gt 0 ]]; then
 fi
 if [[ ${#backported[@]} -gt 0 ]]; then
   apt_get install -y -qq --no-install-recommends -t bookworm-backports "${backported[@]}"
+fi
+
+# --- Catch2 v3 for arm64, unpacked for the aarch64 cross build ------------------------------
+if [[ "$need_cross_catch2" == 1 ]]; then
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    echo "hosm dependencies: enabling the arm64 architecture in dpkg (for $cross_catch2)"
+    "${as_root[@]}" dpkg --add-architecture arm64
+    apt_get update -qq
+  fi
+  catch2_suite=()
+  if [[ "$distro" == debian && "$codename" == bookworm ]]; then
+    if ! backports_configured; then
+      echo "install-dependencies.sh: $cross_catch2 needs bookworm-backports, which is not configured" >&2
+      exit 1
+    fi
+    catch2_suite=(-t bookworm-backports)
+  fi
+  download_dir="$(mktemp -d)"
+  chmod 755 "$download_dir"
+  if id _apt >/dev/null 2>&1; then "${as_root[@]}" chown _apt "$download_dir"; fi # apt's download user
+  (cd "$download_dir" && "${as_root[@]}" apt-get download -qq "${catch2_suite[@]}" "$cross_catch2")
+  "${as_root[@]}" mkdir -p "$cross_prefix"
+  "${as_root[@]}" dpkg-deb -x "$download_dir"/libcatch2-dev_*_arm64.deb "$cross_prefix"
+  "${as_root[@]}" rm -rf "$download_dir"
+  cross_catch2_ok || { echo "install-dependencies.sh: $cross_catch2 did not unpack a Catch2 3 into $cross_prefix" >&2; exit 1; }
+  echo "hosm dependencies: unpacked $cross_catch2 into $cross_prefix"
 fi
 echo "hosm dependencies: installed ${missing[*]}"

@@ -194,3 +194,24 @@ hosm_target_warnings(record_reference)
 add_test(NAME firmware_reference
   COMMAND record_reference --check "${PROJECT_SOURCE_DIR}/firmware/reference_sequence.hpp")
 set_tests_properties(firmware_reference PROPERTIES LABELS firmware)
+
+# --- FMA contraction on aarch64 (cross-aarch64 preset, built with -ffp-contract=off so that
+# every bit-for-bit test holds): the one exact-equality test that contraction breaks there,
+# Deadbanded's channel kernels against its whole-signal path, built again with GCC's default
+# -ffp-contract=fast and checked to agree within the measured bound (README, "ARM targets").
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  set(HOSM_FP_CONTRACT_MAX_ULPS 1024 CACHE STRING
+    "ulps by which Deadbanded's channel kernels may differ from its whole-signal path under FMA contraction")
+  add_executable(test_fp_contract_deadband controllers/test_deadband.cpp)
+  target_link_libraries(test_fp_contract_deadband PRIVATE hosm::hosm Catch2::Catch2WithMain)
+  target_include_directories(test_fp_contract_deadband PRIVATE "${HOSM_TESTS_SOURCE_DIR}")
+  target_compile_options(test_fp_contract_deadband PRIVATE -ffp-contract=fast)
+  target_compile_definitions(test_fp_contract_deadband PRIVATE
+    HOSM_TEST_CHANNELWISE_MAX_ULPS=${HOSM_FP_CONTRACT_MAX_ULPS})
+  hosm_target_warnings(test_fp_contract_deadband)
+  catch_discover_tests(test_fp_contract_deadband
+    TEST_SPEC "[channelwise]"
+    TEST_PREFIX "test_fp_contract_deadband:"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS fp_contract)
+endif()

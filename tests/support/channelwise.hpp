@@ -14,6 +14,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace hosm::test {
@@ -48,9 +51,39 @@ std::vector<Eigen::Matrix<S, 4, 1>> kernel_sigmas(int n = 400) {
   return out;
 }
 
-/// Bitwise equality of two signals (NaN never occurs in these sequences).
+// HOSM_TEST_CHANNELWISE_MAX_ULPS: 0 (the default) compares bit for bit. A build with FMA
+// contraction (-ffp-contract=fast, test_fp_contract_deadband in the cross-aarch64 preset)
+// sets the number of ulps by which it lets the two paths differ (tests/CMakeLists.txt).
+#ifndef HOSM_TEST_CHANNELWISE_MAX_ULPS
+#define HOSM_TEST_CHANNELWISE_MAX_ULPS 0
+#endif
+
+/// The distance of a and b in units in the last place (0 for equal values, +0 and -0 too).
+template <class S>
+std::uint64_t ulp_distance(S a, S b) {
+  if (a == b) return 0;
+  using Bits = std::conditional_t<sizeof(S) == 4, std::uint32_t, std::uint64_t>;
+  constexpr Bits sign = Bits{1} << (8 * sizeof(S) - 1);
+  const auto ordered = [](S x) {  // sign-magnitude to one increasing unsigned line
+    Bits bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return (bits & sign) != 0 ? static_cast<Bits>(~bits) : static_cast<Bits>(bits | sign);
+  };
+  const Bits ka = ordered(a);
+  const Bits kb = ordered(b);
+  return ka > kb ? ka - kb : kb - ka;
+}
+
+/// Bitwise equality of two signals (NaN never occurs in these sequences); within
+/// HOSM_TEST_CHANNELWISE_MAX_ULPS ulps when that is set.
 template <class V>
 bool same_bits(const V& a, const V& b) {
+  if constexpr (HOSM_TEST_CHANNELWISE_MAX_ULPS > 0) {
+    for (int i = 0; i < channels_of<V>; ++i) {
+      if (ulp_distance(channel(a, i), channel(b, i)) > HOSM_TEST_CHANNELWISE_MAX_ULPS) return false;
+    }
+    return true;
+  }
   for (int i = 0; i < channels_of<V>; ++i) {
     if (!(channel(a, i) == channel(b, i)) ||
         std::signbit(channel(a, i)) != std::signbit(channel(b, i))) {

@@ -33,6 +33,9 @@ function(hosm_add_firmware name)
   add_executable(${name} eq14_firmware.cpp startup.c)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_link_libraries(${name} PRIVATE hosm::hosm)
+  # sqrt as the one VSQRT.F32 instruction, without newlib's errno wrapper (which would put
+  # newlib's 96-byte reentrancy structure into RAM); the results are the same.
+  target_compile_options(${name} PRIVATE -fno-math-errno)
   target_compile_definitions(${name} PRIVATE
     HOSM_FIRMWARE_MAX_ULPS=${HOSM_FIRMWARE_MAX_ULPS} ${ARGN})
   target_link_options(${name} PRIVATE

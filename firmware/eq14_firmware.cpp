@@ -114,7 +114,8 @@ int main() {
     const float u = 0.0F * sigma;  // no controller: the loop, the data and the comparison stay
 #endif
     const float host_u = std::bit_cast<float>(ref::u_bits[k]);
-    checksum = checksum * 31U + std::bit_cast<std::uint32_t>(u);
+    // Over both sequences, so that the program without the controller keeps the same data.
+    checksum = (checksum * 31U + std::bit_cast<std::uint32_t>(u)) * 31U + ref::u_bits[k];
     const std::uint32_t d = ulp_distance(u, host_u);
     if (d == 0) ++identical;
     if (d > worst_ulps) {
@@ -139,7 +140,7 @@ int main() {
   static_cast<void>(identical);
   static_cast<void>(worst_k);
 #endif
-  semihost_write(", checksum of u bits: ");
+  semihost_write(", checksum: ");
   semihost_write_hex(checksum);
   semihost_write("\n");
 #if HOSM_FIRMWARE_CONTROLLER

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -75,9 +76,7 @@ std::string header_text() {
   return out.str();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc != 3 || (std::strcmp(argv[1], "--out") != 0 && std::strcmp(argv[1], "--check") != 0)) {
     std::fprintf(stderr, "usage: record_reference --out <file> | --check <file>\n");
     return 2;
@@ -97,4 +96,14 @@ int main(int argc, char** argv) {
   }
   std::printf("record_reference: %s matches this host's float run (%d samples)\n", argv[2], sample_count);
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "record_reference: %s\n", e.what());
+    return 1;
+  }
 }

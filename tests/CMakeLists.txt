@@ -214,4 +214,9 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
     TEST_PREFIX "test_fp_contract_deadband:"
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS fp_contract)
+  # GCC 12 for aarch64 at -O3 reports a write past `raw` in Bytes::real (fuzz_eq14.cpp), a
+  # loop over exactly sizeof(S) bytes: a false -Wstringop-overflow, kept off that file there.
+  if(TARGET fuzz_eq14_replay AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(fuzz_eq14_replay PRIVATE -Wno-stringop-overflow)
+  endif()
 endif()

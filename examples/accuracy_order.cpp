@@ -18,6 +18,7 @@
 #include "hosm/sim/rk4.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +46,13 @@ void print_help() {
       "  --substeps N         plant sub-steps per sample (default: 100)\n"
       "  --tf SECONDS         run length for every law, >= 0.016 (default: the paper's,\n"
       "                       10 s for smooth and first_order, 20 s for super_twisting)\n"
-      "  --help               this text\n");
+      "  --help               this text\n"
+      "\n"
+      "Numbers are decimal literals (no hex, no '+', no spaces). A run may have at most\n"
+      "1e7 samples and 2e8 plant sub-steps (samples x substeps).\n"
+      "Exit status: 0 done, 2 bad option (nothing written), 3 I/O error, 4 a run\n"
+      "diverged (nothing written). Files are written to DIR/.partial-XXXXXX and renamed\n"
+      "into DIR only when every run succeeded.\n");
 }
 
 struct Options {
@@ -67,7 +74,7 @@ Options parse(int argc, char** argv, bool& help) {
     if (*v == "rk4") {
       o.rk4 = true;
     } else if (*v != "euler") {
-      throw ex::UsageError{"--integrator must be euler or rk4, got '" + *v + "'"};
+      throw ex::UsageError{"--integrator must be euler or rk4, got " + ex::quote_arg(*v)};
     }
   }
   if (const auto v = cl.last("substeps")) o.substeps = ex::parse_count("substeps", *v, 1000000);
@@ -76,15 +83,24 @@ Options parse(int argc, char** argv, bool& help) {
     // Four samples of the longest period at least, so every run has a second half.
     if (*o.tf < 4.0 * hp::accuracy_sweep_periods.front())
       throw ex::UsageError{"--tf must be at least " +
-                           ex::to_text(4.0 * hp::accuracy_sweep_periods.front()) + " s, got '" +
-                           *v + "'"};
-    if (*o.tf > 1000.0) throw ex::UsageError{"--tf must be at most 1000 s, got '" + *v + "'"};
+                           ex::to_text(4.0 * hp::accuracy_sweep_periods.front()) + " s, got " +
+                           ex::quote_arg(*v)};
+    if (*o.tf > 1000.0) throw ex::UsageError{"--tf must be at most 1000 s, got " + ex::quote_arg(*v)};
+  }
+  // Every run of the sweep within the ceilings, before anything is computed.
+  for (const hp::Scenario s : hp::accuracy_scenarios) {
+    for (const double T : hp::accuracy_sweep_periods) {
+      const double tf = o.tf.value_or(hp::info(s).tf);
+      ex::require_run_size(ex::sample_count(tf, T), o.substeps,
+                           "for " + std::string(hp::info(s).name) + " at T = " + ex::to_text(T));
+    }
   }
   return o;
 }
 
 template <class Integ>
 int run(const Options& o) {
+  ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
   std::vector<hp::AccuracySweep<S>> sweeps;
   std::printf("integrator %s, tau = T/%d\n%-16s", Integ::name, o.substeps, "max|sigma|");
   for (const double T : hp::accuracy_sweep_periods)
@@ -95,15 +111,19 @@ int run(const Options& o) {
     sweeps.push_back(hp::accuracy_sweep<Integ, S>(s, o.substeps, o.tf));
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     const auto& w = sweeps.back();
+    for (std::size_t i = 0; i < w.periods.size(); ++i)
+      if (!std::isfinite(w.max_abs_sigma[i]))
+        throw ex::DivergedError{"scenario " + std::string(hp::info(s).name) +
+                                " diverged at T = " + ex::to_text(w.periods[i]) +
+                                "; nothing written"};
     std::printf("%-16s", std::string(hp::info(s).name).c_str());
     for (const S a : w.max_abs_sigma) std::printf(" %11.4e", a);
     std::printf(" %7.3f %6.2fs\n", w.slope, took.count());
   }
 
-  ex::make_output_directory(o.out);
-  ex::OutputFile points(o.out / "accuracy_order.csv");
+  ex::OutputFile points(staged.path("accuracy_order.csv"));
   std::fputs("scenario,T,max_abs_sigma\n", points.get());
-  ex::OutputFile slopes(o.out / "accuracy_order_slopes.csv");
+  ex::OutputFile slopes(staged.path("accuracy_order_slopes.csv"));
   std::fputs("scenario,slope\n", slopes.get());
   for (const auto& w : sweeps) {
     const std::string name(hp::info(w.scenario).name);
@@ -114,6 +134,7 @@ int run(const Options& o) {
   }
   points.close();
   slopes.close();
+  staged.commit();
 
   std::printf("\nThe accuracy-order claims%s:\n",
               (o.tf || o.substeps != 100) ? " -- NOTE: settings differ from the paper's" : "");

@@ -135,6 +135,11 @@ struct Comparison {
     Trace act = simulate(controller(), hosm::SecondOrderLag<S>{}, o.tf);
     Row row{std::move(name), std::move(gains), std::move(source), measure(ideal, o.T),
             measure(act, o.T), 0};
+    if (!row.ideal.finite || !row.actuated.finite)
+      throw ex::DivergedError{"law '" + row.name + "' diverged (non-finite sigma or u" +
+                              (row.ideal.finite ? " with the actuator of eq. 17"
+                                                : " with the ideal actuator") +
+                              "); nothing written"};
     row.ns_per_update = time_updates(controller(), ideal.sigma);
     std::printf("  %-34s acc %.2e / %.2e   hf %.3f / %.3f\n", row.name.c_str(),
                 row.ideal.accuracy, row.actuated.accuracy, row.ideal.hf, row.actuated.hf);
@@ -151,9 +156,14 @@ Options parse(int argc, char** argv, bool& help) {
     if (v->empty()) throw ex::UsageError{"--out must not be empty"};
     o.out = *v;
   }
-  if (auto v = cl.last("tf")) o.tf = ex::parse_positive("--tf", *v);
-  if (auto v = cl.last("T")) o.T = ex::parse_positive("--T", *v);
+  if (auto v = cl.last("tf")) o.tf = ex::parse_positive("tf", *v);
+  if (auto v = cl.last("T")) {
+    o.T = ex::parse_positive("T", *v);
+    // The chattering measure's 50 Hz cutoff must lie below the Nyquist frequency 1/(2T).
+    if (!(o.T < 0.01)) throw ex::UsageError{"--T must be below 0.01 s, got " + ex::quote_arg(*v)};
+  }
   if (o.tf < 20 * o.T) throw ex::UsageError{"--tf must cover at least 20 samples"};
+  ex::require_run_size(ex::sample_count(o.tf, o.T), 100, "per law");
   return o;
 }
 
@@ -164,7 +174,12 @@ void print_help() {
       "actuator of eq. (17), and writes law_comparison.csv, law_comparison.md and\n"
       "law_comparison_traces.csv into DIR (default: law-comparison-output).\n"
       "  --tf SECONDS   run length (default 20)\n"
-      "  --T SECONDS    sample period (default 0.001)\n"
+      "  --T SECONDS    sample period, below 0.01 (default 0.001)\n"
+      "Numbers are decimal literals (no hex, no '+', no spaces). A run may have at most\n"
+      "1e7 samples and 2e8 plant sub-steps (100 per sample).\n"
+      "Exit status: 0 done, 2 bad option (nothing written), 3 I/O error, 4 a law diverged\n"
+      "(nothing written). Files are written to DIR/.partial-XXXXXX and renamed into DIR\n"
+      "only when every law succeeded.\n"
       "Figure: /usr/bin/python3 examples/plot_law_comparison.py --out DIR (needs matplotlib).\n");
 }
 
@@ -184,10 +199,9 @@ std::string num(S v, const char* fmt = "%.3g") {
   return b;
 }
 
-void write_outputs(const Comparison& c) {
-  ex::make_output_directory(c.o.out);
+void write_outputs(const Comparison& c, ex::StagedOutput& staged) {
   {
-    ex::OutputFile f(c.o.out / "law_comparison.csv");
+    ex::OutputFile f(staged.path("law_comparison.csv"));
     std::fprintf(f.get(),
                  "law,actuator,accuracy,hf_fraction,mean_abs_dudot_change,reaching_time,"
                  "ns_per_update,gains,source\n");
@@ -204,7 +218,7 @@ void write_outputs(const Comparison& c) {
     f.close();
   }
   {
-    ex::OutputFile f(c.o.out / "law_comparison.md");
+    ex::OutputFile f(staged.path("law_comparison.md"));
     std::fprintf(f.get(),
                  "| law | max\\|σ\\| ideal | hf ideal | mean\\|Δu̇\\| ideal | t_reach ideal [s] "
                  "| max\\|σ\\| eq. 17 | hf eq. 17 | mean\\|Δu̇\\| eq. 17 | t_reach eq. 17 [s] "
@@ -224,7 +238,7 @@ void write_outputs(const Comparison& c) {
     f.close();
   }
   {
-    ex::OutputFile f(c.o.out / "law_comparison_traces.csv");
+    ex::OutputFile f(staged.path("law_comparison_traces.csv"));
     std::fprintf(f.get(), "law,actuator,t,sigma,u\n");
     for (const auto& [name, pair] : c.traces) {
       for (int a = 0; a < 2; ++a) {
@@ -240,6 +254,7 @@ void write_outputs(const Comparison& c) {
 
 int run(const Options& o) {
   using namespace hosm;
+  ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
   Comparison c{o, {}, {}};
   const auto lin = [] { return Linear<S>(S(10)); };
   std::printf("law_comparison: T = %g s, tf = %g s, 100 Euler sub-steps (accuracy ideal / eq. 17)\n",
@@ -301,7 +316,8 @@ int run(const Options& o) {
                                                           LevantDifferentiator<S, 1>(10.0)));
         });
 
-  write_outputs(c);
+  write_outputs(c, staged);
+  staged.commit();
   std::printf("\nwritten: %s, %s, %s\n", (o.out / "law_comparison.csv").string().c_str(),
               (o.out / "law_comparison.md").string().c_str(),
               (o.out / "law_comparison_traces.csv").string().c_str());

@@ -18,7 +18,9 @@
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
@@ -33,7 +35,6 @@ namespace ex = hosm::examples;
 using S = double;
 
 constexpr const char* program = "paper_figures";
-constexpr double max_samples = 1e7;  // per run: keeps a mistyped --T from exhausting memory
 
 void print_help() {
   std::printf(
@@ -51,6 +52,12 @@ void print_help() {
       "  --sigma0 VALUE       initial sliding variable sigma(0) (default: 1)\n"
       "  --integrator NAME    euler | rk4, the plant integrator (default: euler)\n"
       "  --help               this text\n"
+      "\n"
+      "Numbers are decimal literals (no hex, no '+', no spaces). A run may have at most\n"
+      "1e7 samples and 2e8 plant sub-steps (samples x substeps), and needs 5 samples.\n"
+      "Exit status: 0 done, 2 bad option (nothing written), 3 I/O error, 4 a scenario\n"
+      "diverged (nothing written). Files are written to DIR/.partial-XXXXXX and renamed\n"
+      "into DIR only when every scenario succeeded.\n"
       "\n"
       "Figures: python3 examples/plot_paper.py --out DIR (needs matplotlib).\n");
 }
@@ -77,8 +84,8 @@ Options parse(int argc, char** argv, bool& help) {
   for (const std::string& name : cl.all("scenario")) {
     const auto s = hp::scenario_from_name(name);
     if (!s || *s == hp::Scenario::first_order)
-      throw ex::UsageError{"unknown scenario '" + name +
-                           "' (smooth, smooth_actuator, super_twisting, super_twisting_actuator)"};
+      throw ex::UsageError{"unknown scenario " + ex::quote_arg(name) +
+                           " (smooth, smooth_actuator, super_twisting, super_twisting_actuator)"};
     bool seen = false;
     for (const hp::Scenario t : o.scenarios) seen = seen || t == *s;
     if (!seen) o.scenarios.push_back(*s);
@@ -87,7 +94,7 @@ Options parse(int argc, char** argv, bool& help) {
   if (const auto v = cl.last("T")) {
     o.T = ex::parse_positive("T", *v);
     // The chattering measure's 50 Hz cutoff must lie below the Nyquist frequency 1/(2T).
-    if (!(*o.T < 0.01)) throw ex::UsageError{"--T must be below 0.01 s, got '" + *v + "'"};
+    if (!(*o.T < 0.01)) throw ex::UsageError{"--T must be below 0.01 s, got " + ex::quote_arg(*v)};
   }
   if (const auto v = cl.last("substeps")) o.substeps = ex::parse_count("substeps", *v, 1000000);
   if (const auto v = cl.last("tf")) o.tf = ex::parse_positive("tf", *v);
@@ -96,20 +103,28 @@ Options parse(int argc, char** argv, bool& help) {
     if (*v == "rk4") {
       o.rk4 = true;
     } else if (*v != "euler") {
-      throw ex::UsageError{"--integrator must be euler or rk4, got '" + *v + "'"};
+      throw ex::UsageError{"--integrator must be euler or rk4, got " + ex::quote_arg(*v)};
     }
   }
-  for (const hp::Scenario s : o.scenarios) {
-    const double T = o.T.value_or(1e-3);
-    const double tf = o.tf.value_or(hp::info(s).tf);
-    if (tf < 4.0 * T)
-      throw ex::UsageError{"--tf must be at least 4*T = " + ex::to_text(4.0 * T) + " s for " +
-                           std::string(hp::info(s).name)};
-    if (tf / T > max_samples)
-      throw ex::UsageError{"--tf/--T gives more than 1e7 samples for " +
-                           std::string(hp::info(s).name)};
-  }
   return o;
+}
+
+hp::RunSettings<S> settings_for(hp::Scenario s, const Options& o);
+
+/// Every constraint of a run and of its measures, checked for every scenario before anything
+/// is computed or written.
+void validate(const Options& o) {
+  for (const hp::Scenario s : o.scenarios) {
+    const hp::RunSettings<S> r = settings_for(s, o);
+    const std::string name(hp::info(s).name);
+    const double samples = ex::sample_count(r.tf, r.sample_period);
+    // The measures need 5 samples: u̇ has K − 1, its second half at least 2 (mean |Δu̇|).
+    if (!(samples >= static_cast<double>(hp::min_measured_samples)))
+      throw ex::UsageError{"--tf must give at least 5 samples, tf > 4*T = " +
+                           ex::to_text(4.0 * r.sample_period) + " s, for " + name};
+    ex::require_run_size(samples, r.substeps, "for " + name);
+    if (const hosm::ConfigStatus c = r.check(); !c.ok()) throw ex::UsageError{c.message()};
+  }
 }
 
 hp::RunSettings<S> settings_for(hp::Scenario s, const Options& o) {
@@ -125,6 +140,22 @@ bool is_paper_setting(const hp::RunSettings<S>& r, hp::Scenario s) {
   const hp::RunSettings<S> p = hp::paper_settings<S>(s);
   return r.sample_period == p.sample_period && r.substeps == p.substeps && r.tf == p.tf &&
          r.sigma0 == p.sigma0;
+}
+
+/// Throws DivergedError when the run left the finite numbers (σ, u, f or f̂_smooth).
+void require_finite_run(const hp::ScenarioTrace<S>& tr) {
+  const auto first_bad = [&tr](const std::vector<S>& x) {
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (!std::isfinite(x[k])) return k;
+    return tr.size();  // all finite (or not recorded: f̂_smooth without the observer)
+  };
+  std::size_t bad = tr.size();
+  for (const std::vector<S>* x : {&tr.sigma, &tr.u, &tr.f, &tr.f_hat_smooth})
+    bad = std::min(bad, first_bad(*x));
+  if (bad == tr.size()) return;
+  throw ex::DivergedError{"scenario " + std::string(hp::info(tr.scenario).name) +
+                          " diverged: sigma = " + ex::to_text(tr.sigma[bad]) + " at t = " +
+                          ex::to_text(tr.t[bad]) + " s; nothing written"};
 }
 
 void write_trace(const std::filesystem::path& path, const hp::ScenarioTrace<S>& tr) {
@@ -145,8 +176,8 @@ void write_trace(const std::filesystem::path& path, const hp::ScenarioTrace<S>& 
 
 template <class Integ>
 int run(const Options& o) {
-  ex::make_output_directory(o.out);
-  ex::OutputFile metrics_file(o.out / "metrics.csv");
+  ex::StagedOutput staged(o.out);
+  ex::OutputFile metrics_file(staged.path("metrics.csv"));
   std::FILE* mf = metrics_file.get();
   std::fputs("scenario,T,substeps,integrator,tf,max_abs_sigma,hf_fraction,"
              "mean_abs_dudot_change,max_abs_estimation_error\n",
@@ -162,12 +193,13 @@ int run(const Options& o) {
     paper_settings = paper_settings && is_paper_setting(r, s);
     const auto start = std::chrono::steady_clock::now();
     const hp::ScenarioTrace<S> tr = hp::run_scenario<Integ, S>(s, r);
+    require_finite_run(tr);
     const hp::ScenarioMetrics<S> m = hp::measure(tr);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     outcomes.push_back({s, m});
 
     const std::string name(hp::info(s).name);
-    write_trace(o.out / ("trace_" + name + ".csv"), tr);
+    write_trace(staged.path("trace_" + name + ".csv"), tr);
     std::fprintf(mf, "%s,%.9g,%d,%s,%.9g,%.9g,%.9g,%.9g,", name.c_str(), r.sample_period,
                  r.substeps, Integ::name, r.tf, m.max_abs_sigma, m.hf_fraction,
                  m.mean_abs_dudot_change);
@@ -182,6 +214,7 @@ int run(const Options& o) {
     std::printf(" %6.2fs\n", took.count());
   }
   metrics_file.close();
+  staged.commit();
 
   std::printf("\nThe paper's claims (Section VII)%s:\n",
               paper_settings ? "" : " -- NOTE: settings differ from the paper's, which the "
@@ -201,6 +234,7 @@ int main(int argc, char** argv) {
       print_help();
       return 0;
     }
+    validate(o);
     return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
   });
 }

@@ -42,6 +42,66 @@ void require_cutoff(std::string_view function, S cutoff_hz, S sample_period) {
   fail(function, what);
 }
 
+/// True when n's prime factors are all 2, 3 or 5: the lengths Eigen's kissfft transforms with
+/// its specialised radix-2/3/4/5 butterflies, in O(n log n).
+[[nodiscard]] constexpr bool is_five_smooth(std::size_t n) noexcept {
+  if (n == 0) return false;
+  for (const std::size_t p : {std::size_t{2}, std::size_t{3}, std::size_t{5}})
+    while (n % p == 0) n /= p;
+  return n == 1;
+}
+
+/// The power-of-two length of the three transforms Bluestein's algorithm uses for a DFT of
+/// length n that is not five-smooth: the smallest m = 2^j ≥ 2n − 1 (0 for a five-smooth n,
+/// which is transformed directly).
+[[nodiscard]] constexpr std::size_t bluestein_length(std::size_t n) noexcept {
+  if (is_five_smooth(n)) return 0;
+  std::size_t m = 1;
+  while (m < 2 * n - 1) m *= 2;
+  return m;
+}
+
+/// The one-sided spectrum X_j, j = 0..floor(n/2), of the real sequence r, in O(n log n) for
+/// every n. A five-smooth n goes straight to Eigen's FFT (kissfft). Any other n, whose
+/// largest prime factor would make kissfft O(n·p), goes through Bluestein's chirp-z identity
+/// jk = (j² + k² − (j − k)²)/2: with w_k = e^{−iπk²/n},
+///     X_j = w_j · Σ_k (r_k·w_k) · conj(w_{j−k}),
+/// a circular convolution of length bluestein_length(n) (a power of two) done with three
+/// power-of-two FFTs. The chirp's angle is reduced exactly (k² mod 2n in integers) before
+/// the trigonometric call, so it keeps full precision for long windows.
+template <std::floating_point S>
+void half_spectrum(const std::vector<S>& r, std::vector<std::complex<S>>& spectrum) {
+  const std::size_t n = r.size();
+  Eigen::FFT<S> fft;
+  const std::size_t m = bluestein_length(n);
+  if (m == 0) {
+    fft.SetFlag(Eigen::FFT<S>::HalfSpectrum);  // bins j = 0..floor(N/2) only
+    fft.fwd(spectrum, r);
+    return;
+  }
+  using C = std::complex<S>;
+  constexpr double pi = 3.14159265358979323846;
+  std::vector<C> chirp(n);  // w_k
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto k2 = static_cast<unsigned long long>(k) * k % (2ULL * n);
+    const double angle = -pi * static_cast<double>(k2) / static_cast<double>(n);
+    chirp[k] = C(static_cast<S>(std::cos(angle)), static_cast<S>(std::sin(angle)));
+  }
+  std::vector<C> a(m, C{0});
+  std::vector<C> b(m, C{0});
+  for (std::size_t k = 0; k < n; ++k) a[k] = r[k] * chirp[k];
+  b[0] = std::conj(chirp[0]);
+  for (std::size_t k = 1; k < n; ++k) b[k] = b[m - k] = std::conj(chirp[k]);
+  std::vector<C> fa;
+  std::vector<C> fb;
+  fft.fwd(fa, a);
+  fft.fwd(fb, b);
+  for (std::size_t i = 0; i < m; ++i) fa[i] *= fb[i];
+  fft.inv(a, fa);  // scaled by 1/m
+  spectrum.resize(n / 2 + 1);
+  for (std::size_t j = 0; j <= n / 2; ++j) spectrum[j] = chirp[j] * a[j];
+}
+
 /// hf_energy_fraction without argument checks (x non-empty and finite, sample_period > 0).
 template <std::floating_point S>
 [[nodiscard]] S hf_energy_fraction_unchecked(std::span<const S> x, S sample_period,
@@ -64,10 +124,8 @@ template <std::floating_point S>
   const S mean = sum / static_cast<S>(n);
   for (S& v : r) v -= mean;
 
-  Eigen::FFT<S> fft;
-  fft.SetFlag(Eigen::FFT<S>::HalfSpectrum);  // bins j = 0..floor(N/2) only
   std::vector<std::complex<S>> spectrum;
-  fft.fwd(spectrum, r);
+  half_spectrum(r, spectrum);
 
   // Bin j of the one-sided spectrum stands for the two-sided bins j and N − j (|X_{N−j}| =
   // |X_j| for real input), both at |f| = j/(N·T), so it carries weight 2, except the Nyquist
@@ -116,12 +174,11 @@ template <std::floating_point S>
 /// A signal with zero variance (all samples equal, including N = 1) returns 0, "no
 /// chattering", rather than 0/0 = NaN.
 ///
-/// Cost: O(N·Σ prime factors of N) with Eigen's default kissfft backend, so it depends on the
-/// factors of N, not only on N: at -O2, N = 10000 takes ~1 ms, N = 4999 (prime; the second
-/// half of u̇ for K = 10000) ~0.25 s, but N = 99991 (prime) ~2 minutes. For long traces pick
-/// K so that the window length has small factors. (Defining EIGEN_FFTW_DEFAULT before the
-/// first Eigen include switches Eigen::FFT to FFTW, O(N log N) for every N; FFTW is GPL and
-/// that configuration is not tested here.)
+/// Cost: O(N log N) for every N: a five-smooth N (factors 2, 3, 5 only) is transformed
+/// directly by Eigen's FFT (kissfft backend), any other N by Bluestein's algorithm on three
+/// power-of-two transforms of length < 4N (detail::half_spectrum), so the cost does not depend
+/// on the prime factors of N (kissfft alone is O(N·p) for a prime factor p: N = 99991, the
+/// window of a 199.983 s run, took ~2 minutes). The two paths agree to round-off.
 ///
 /// @param sample_period T in seconds, finite and > 0.
 /// @param cutoff_hz finite, ≥ 0 and below the Nyquist frequency 1/(2T) (a cutoff at or above

@@ -166,6 +166,10 @@ struct ScenarioMetrics {
 /// The chattering cutoff of paper-spec "Measures" [Hz].
 inline constexpr double chattering_cutoff_hz = 50.0;
 
+/// The fewest samples a trace needs for `measure`: u̇ has K − 1 samples and the mean
+/// |Δu̇| of chattering measure (b) needs two of them in the second half.
+inline constexpr std::size_t min_measured_samples = 5;
+
 namespace detail {
 
 /// A term that exposes the observer's f̂ and the filter's f̂_smooth (DisturbanceCompensation).

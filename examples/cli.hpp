@@ -353,8 +353,13 @@ class StagedOutput {
     return out_ / name;
   }
 
-  /// Renames every file into --out and removes the staging directory.
+  /// Renames every file into --out and removes the staging directory. A destination that a
+  /// rename cannot replace (a directory in the way) is found before any file is moved.
   void commit() {
+    for (const std::string& name : names_) {
+      std::error_code ec;
+      if (std::filesystem::is_directory(out_ / name, ec)) io_failure("replace", out_ / name, EISDIR);
+    }
     for (const std::string& name : names_) {
       const std::filesystem::path from = staging_ / name;
       const std::filesystem::path to = out_ / name;

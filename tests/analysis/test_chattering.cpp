@@ -10,9 +10,11 @@
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <complex>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -438,4 +440,78 @@ TEMPLATE_TEST_CASE("chattering measures reject bad arguments", "[analysis][chatt
     REQUIRE_INVALID(ha::chattering_mean_abs_dudot_change(bad, T(1e-3)),
                     ContainsSubstring("u must contain only finite samples, got nan at index 3"));
   }
+}
+
+// --- issue 13: the FFT's cost does not depend on the prime factors of the window length ---
+
+TEMPLATE_TEST_CASE("half_spectrum: Bluestein's path equals a direct DFT for lengths with large "
+                   "prime factors",
+                   "[analysis][chattering][fft]", float, double) {
+  using S = TestType;
+  const std::size_t n = GENERATE(std::size_t{7}, std::size_t{97}, std::size_t{1009},
+                                 std::size_t{2 * 2 * 3 * 101}, std::size_t{4999});
+  REQUIRE(ha::detail::bluestein_length(n) > 0);
+  std::mt19937 rng(static_cast<std::uint32_t>(n));
+  std::normal_distribution<double> noise;
+  std::vector<S> x(n);
+  for (S& v : x) v = static_cast<S>(noise(rng));
+  std::vector<std::complex<S>> spectrum;
+  ha::detail::half_spectrum(x, spectrum);
+  REQUIRE(spectrum.size() == n / 2 + 1);
+  double worst = 0;
+  double largest = 0;
+  for (std::size_t j = 0; j <= n / 2; j += (n > 1000 ? 37 : 1)) {
+    std::complex<double> direct{0};
+    for (std::size_t k = 0; k < n; ++k) {
+      const double angle = -2.0 * std::numbers::pi * static_cast<double>((j * k) % n) /
+                           static_cast<double>(n);
+      direct += static_cast<double>(x[k]) * std::polar(1.0, angle);
+    }
+    const std::complex<double> got(static_cast<double>(spectrum[j].real()),
+                                   static_cast<double>(spectrum[j].imag()));
+    worst = std::max(worst, std::abs(got - direct));
+    largest = std::max(largest, std::abs(direct));
+  }
+  const double tolerance = std::is_same_v<S, float> ? 1e-4 : 1e-11;
+  CHECK(worst <= tolerance * largest);
+}
+
+TEST_CASE("half_spectrum: five-smooth lengths take Eigen's FFT, every other length a "
+          "power-of-two transform shorter than 4N",
+          "[analysis][chattering][fft]") {
+  CHECK(ha::detail::bluestein_length(10000) == 0);
+  CHECK(ha::detail::bluestein_length(4096) == 0);
+  CHECK(ha::detail::bluestein_length(99991) == 262144);  // prime
+  for (std::size_t n = 2; n <= 20000; ++n) {
+    const std::size_t m = ha::detail::bluestein_length(n);
+    if (m == 0) continue;
+    REQUIRE(m >= 2 * n - 1);
+    REQUIRE(m < 4 * n);
+    REQUIRE((m & (m - 1)) == 0);
+  }
+}
+
+TEST_CASE("chattering: the u̇ window of a 199.983 s run (prime length) costs at most 1.2x that "
+          "of a 199.982 s run",
+          "[analysis][chattering][fft]") {
+  // K samples at T = 1 ms; u̇ has K − 1, its second half floor((K − 1)/2) (steady_state.hpp).
+  const auto window = [](std::size_t K) { return (K - 1) - ha::second_half_begin(K - 1); };
+  const std::size_t prime = window(199983);
+  const std::size_t other = window(199982);
+  CHECK(prime == 99991);
+  CHECK(other == 99990);
+  // The work of one spectrum: N·log2 N for a direct five-smooth transform, three
+  // transforms of length m for Bluestein's (a model of the operation count, not a timing).
+  const auto work = [](std::size_t n) {
+    const std::size_t m = ha::detail::bluestein_length(n);
+    return m == 0 ? static_cast<double>(n) * std::log2(static_cast<double>(n))
+                  : 3.0 * static_cast<double>(m) * std::log2(static_cast<double>(m));
+  };
+  CHECK(work(prime) <= 1.2 * work(other));
+  // And it runs: a prime window of this size took about two minutes before.
+  std::vector<double> u(199983);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = std::sin(0.37 * static_cast<double>(k));
+  const double fraction = ha::chattering_hf_fraction(u, 1e-3);
+  CHECK(fraction >= 0.0);
+  CHECK(fraction <= 1.0);
 }

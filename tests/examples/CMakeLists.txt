@@ -26,6 +26,19 @@ add_test(NAME examples_cli
     -P "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.cmake")
 set_tests_properties(examples_cli PROPERTIES LABELS "examples" TIMEOUT 600)
 
+# examples_cli_contract (issue 13): strict numbers, validation before computation, statuses
+# 2/3/4, --out left as it was by a failed or killed run (run_cli_contract_test.cmake).
+if(TARGET law_comparison)
+  add_test(NAME examples_cli_contract
+    COMMAND "${CMAKE_COMMAND}"
+      "-DPAPER_FIGURES=$<TARGET_FILE:paper_figures>"
+      "-DACCURACY_ORDER=$<TARGET_FILE:accuracy_order>"
+      "-DLAW_COMPARISON=$<TARGET_FILE:law_comparison>"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-contract"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_contract_test.cmake")
+  set_tests_properties(examples_cli_contract PROPERTIES LABELS "examples" TIMEOUT 600)
+endif()
+
 if(hosm_paper_python)
   add_test(NAME examples_figures
     COMMAND "${CMAKE_COMMAND}"

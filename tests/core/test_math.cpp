@@ -39,9 +39,11 @@ std::vector<S> value_table() {
   return values;
 }
 
-/// The reference |x|^p·sign(x), evaluated in long double and rounded once to S.
+/// The reference |x|^p·sign(x), evaluated in long double and rounded once to S, of x after
+/// flush_subnormal (a subnormal x is taken as a zero of its sign, core/math.hpp).
 template <class S>
 S reference_sig(S x, long double p) {
+  if (std::fabs(x) < std::numeric_limits<S>::min()) return std::copysign(S(0), x);
   const long double xl = static_cast<long double>(x);
   const long double s = xl > 0.0L ? 1.0L : (xl < 0.0L ? -1.0L : 0.0L);
   return static_cast<S>(std::pow(std::fabs(xl), p) * s);
@@ -131,7 +133,7 @@ TEMPLATE_TEST_CASE("sig(x, p) takes the exact paths for p in {1, 1/2, 1/3, 2/3}"
   using S = TestType;
   for (const S x : value_table<S>()) {
     INFO("x = " << x);
-    CHECK(hosm::sig(x, S(1)) == x);
+    CHECK(hosm::sig(x, S(1)) == hosm::flush_subnormal(x));
     CHECK(hosm::sig(x, S(0.5)) == hosm::sig_half(x));
     CHECK(hosm::sig(x, S(1) / S(3)) == hosm::sig_third(x));
     CHECK(hosm::sig(x, S(2) / S(3)) == hosm::sig_two_thirds(x));

@@ -7,6 +7,7 @@
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/lanes.hpp"
+#include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -27,6 +28,9 @@ namespace hosm {
 ///   V applied = my_saturation(u);          // optional: whatever really reaches the plant
 ///   controller.advance(sigma_k, applied);  // every state to sample k+1
 /// @endcode
+///
+/// Subnormal σ: every channel of σ_k with 0 < |σ_i| < the smallest normal number is given to
+/// the law as ±0 (flush_subnormal, core/math.hpp), so an update costs the same for every σ.
 ///
 /// Fault policy for bad input: when σ_k has a NaN or ±Inf channel (or one outside the
 /// optional plausible range ±max_abs_sigma), or the law's output
@@ -177,7 +181,7 @@ class SampledController {
     if constexpr (by_channel) {
       return channelwise_output(sigma);
     } else {
-      return law_.output(current_sample(sigma));
+      return law_.output(current_sample(flush_subnormal(sigma)));
     }
   }
 
@@ -187,7 +191,9 @@ class SampledController {
     const scalar_type t = time();
     for_each_lane_block<signal_type, by_lanes>([&]<class L>(int i) {
       store_channels(
-          u, i, law_.output_channel(Sample<L>{index_, t, load_channels<L>(sigma, i), period_}, i));
+          u, i,
+          law_.output_channel(
+              Sample<L>{index_, t, flush_subnormal(load_channels<L>(sigma, i)), period_}, i));
     });
     return u;
   }
@@ -199,11 +205,12 @@ class SampledController {
       const scalar_type t = time();
       for_each_lane_block<signal_type, by_lanes>([&]<class L>(int i) {
         const L u_i = load_channels<L>(u_applied, i);
-        law_.advance_channel(Sample<L>{index_, t, load_channels<L>(sigma, i), period_}, u_i, i);
+        law_.advance_channel(
+            Sample<L>{index_, t, flush_subnormal(load_channels<L>(sigma, i)), period_}, u_i, i);
         store_channels(held_, i, u_i);
       });
     } else {
-      law_.advance(current_sample(sigma), u_applied);
+      law_.advance(current_sample(flush_subnormal(sigma)), u_applied);
       held_ = u_applied;
     }
   }

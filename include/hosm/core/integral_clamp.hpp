@@ -46,13 +46,20 @@ struct IntegralClamp {
 template <std::floating_point S>
 IntegralClamp(S) -> IntegralClamp<S>;
 
-/// Applies an anti-windup policy to an integral state in place, after its update. With the
-/// default NoIntegralClamp this is nothing at all: no temporary and no copy, which
-/// `x = clamp(V(x + ...))` would cost for an Eigen state (a full-vector copy per state).
+/// Applies an anti-windup policy to an integral state in place, after its update, and
+/// flushes a subnormal state to ±0 (core/math.hpp: a subnormal state would make every later
+/// update that reads it slow). With the default NoIntegralClamp only the flush is done: no
+/// temporary and no copy, which `x = clamp(V(x + ...))` would cost for an Eigen state (a
+/// full-vector copy per state).
 template <class Clamp, class V>
   requires(Signal<V> || LaneType<V>)
 constexpr void apply_clamp(const Clamp& clamp, V& integral) noexcept(noexcept(clamp(integral))) {
   if constexpr (!std::same_as<Clamp, NoIntegralClamp>) integral = clamp(integral);
+  if constexpr (std::floating_point<V> || LaneType<V>) {
+    integral = flush_subnormal(integral);
+  } else {
+    for (int i = 0; i < channels_of<V>; ++i) channel(integral, i) = flush_subnormal(channel(integral, i));
+  }
 }
 
 }  // namespace hosm

@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <type_traits>
 
 #if !defined(HOSM_NO_SIMD) && (defined(__SSE2__) || defined(_M_X64))
@@ -178,11 +179,22 @@ template <class S>
   return Lanes<S>(Lanes<S>::isa::and_not(Lanes<S>::sign_bits(), x.r));
 }
 
+/// flush_subnormal lane by lane: a lane with |x| below the smallest normal keeps only its
+/// sign bit (±0), as the scalar flush_subnormal.
+template <class S>
+[[nodiscard]] inline Lanes<S> flush_subnormal(Lanes<S> x) noexcept {
+  using isa = typename Lanes<S>::isa;
+  const auto tiny = isa::less(abs(x).r, isa::set1(std::numeric_limits<S>::min()));
+  const auto sign_only = isa::bit_and(x.r, Lanes<S>::sign_bits());
+  return Lanes<S>(isa::bit_or(isa::and_not(tiny, x.r), isa::bit_and(tiny, sign_only)));
+}
+
 /// |x|^½ · sign(x) lane by lane: the correctly rounded square root of |x| with x's sign
-/// bit, as the scalar sig_half.
+/// bit, after flush_subnormal, as the scalar sig_half.
 template <class S>
 [[nodiscard]] inline Lanes<S> sig_half(Lanes<S> x) noexcept {
   using isa = typename Lanes<S>::isa;
+  x = flush_subnormal(x);
   const auto root = isa::sqrt(isa::and_not(Lanes<S>::sign_bits(), x.r));
   return Lanes<S>(isa::bit_or(root, isa::bit_and(Lanes<S>::sign_bits(), x.r)));
 }

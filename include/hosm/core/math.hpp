@@ -3,11 +3,25 @@
 /// The small math core of sliding-mode control: `sign` and the signed power
 /// `sig(x)^p = |x|^p · sign(x)` (paper-spec "Notation"), for scalars and, channel by channel,
 /// for fixed-size Eigen vectors.
+///
+/// Subnormal numbers (0 < |x| < the smallest normal, e.g. 1e-310 in double, 1e-40 in float)
+/// cost an x86-64 core a microcode assist of ~100 cycles per operation that reads or
+/// produces one, which made one update up to 32× slower in sliding mode, where σ lives near
+/// 0. hosm cannot set the FPU's flush-to-zero mode for its users, so it flushes inside the
+/// components instead (flush_subnormal): the signed powers sig_* flush their argument,
+/// SampledController flushes σ_k before the law sees it, and every integrating state
+/// (apply_clamp, core/integral_clamp.hpp) and the observer's and filters' error states are
+/// flushed after each update. A subnormal is then ±0: a change of < 2.3e-308 (double) or
+/// 1.2e-38 (float) in the value, far below any sensor's resolution, and for the signed
+/// powers |x|^p with p < 1 below 1.5e-154 (p = ½), never a change of the law's behaviour.
+/// `sign` is left as it is (its cost does not depend on x, and sign(x) for a subnormal x
+/// is still ±1 when it is called directly).
 
 #include "hosm/core/signal.hpp"
 
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <type_traits>
 
 namespace hosm {
@@ -27,22 +41,30 @@ template <std::floating_point S>
   return std::fabs(x) > S{0} ? std::copysign(S{1}, x) : S{0};
 }
 
+/// x, or a zero with x's sign when x is subnormal (0 < |x| < numeric_limits<S>::min()).
+/// Zeros, normal numbers, ±Inf and NaN pass unchanged (see the file comment).
+template <std::floating_point S>
+[[nodiscard]] inline S flush_subnormal(S x) noexcept {
+  return std::fabs(x) < std::numeric_limits<S>::min() ? std::copysign(S{0}, x) : x;
+}
+
 /// |x|^½ · sign(x), exact through `sqrt` (the term of eqs. 3, 4, 6, 7, 12–19).
 template <std::floating_point S>
 [[nodiscard]] inline S sig_half(S x) noexcept {
+  x = flush_subnormal(x);
   return std::copysign(std::sqrt(std::fabs(x)), x);
 }
 
 /// |x|^⅓ · sign(x) = cbrt(x) exactly (the integrand of eq. 7).
 template <std::floating_point S>
 [[nodiscard]] inline S sig_third(S x) noexcept {
-  return std::cbrt(x);
+  return std::cbrt(flush_subnormal(x));
 }
 
 /// |x|^⅔ · sign(x) = cbrt(x)² · sign(x) (the manifold integrand of eq. 16).
 template <std::floating_point S>
 [[nodiscard]] inline S sig_two_thirds(S x) noexcept {
-  const S c = std::cbrt(x);
+  const S c = std::cbrt(flush_subnormal(x));
   return c * std::fabs(c);
 }
 
@@ -50,11 +72,19 @@ template <std::floating_point S>
 /// p ∈ {1, ½, ⅓, ⅔}; any other exponent goes through `pow`.
 template <std::floating_point S>
 [[nodiscard]] inline S sig(S x, S p) noexcept {
+  x = flush_subnormal(x);
   if (p == S{1}) return x;
   if (p == S{0.5}) return sig_half(x);
   if (p == S{1} / S{3}) return sig_third(x);
   if (p == S{2} / S{3}) return sig_two_thirds(x);
   return std::pow(std::fabs(x), p) * sign(x);
+}
+
+/// Channel-wise flush_subnormal.
+template <Signal V>
+  requires(!std::floating_point<V>)
+[[nodiscard]] inline V flush_subnormal(const V& v) noexcept {
+  return map_channels(v, [](auto x) noexcept { return flush_subnormal(x); });
 }
 
 /// Channel-wise sign of a signal.

@@ -60,9 +60,9 @@ class NonlinearManifoldFilter {
     const L z2 = load_channels<L>(z2_, i);
     const L q = load_channels<L>(q_, i);
     const L d = input - z1;
-    const L manifold = d + L(c_) * q;
+    const L manifold = flush_subnormal(L(d + L(c_) * q));
     store_channels(manifold_, i, manifold);
-    store_channels(z1_, i, z1 + L(T) * (z2 + L(k1_) * sig_half(manifold)));
+    store_channels(z1_, i, flush_subnormal(L(z1 + L(T) * (z2 + L(k1_) * sig_half(manifold)))));
     L z2_next = z2 + L(T) * (L(k2_) * sign(manifold));
     apply_clamp(clamp_, z2_next);
     store_channels(z2_, i, z2_next);

@@ -51,7 +51,8 @@ class SuperTwistingFilter {
     const L z3 = load_channels<L>(z3_, i);
     const L w = load_channels<L>(w_, i);
     const L e = input - z3;
-    store_channels(z3_, i, z3 + L(T) * (L(lambda1_) * sig_half(e) + L(lambda0_) * w));
+    store_channels(z3_, i,
+                   flush_subnormal(L(z3 + L(T) * (L(lambda1_) * sig_half(e) + L(lambda0_) * w))));
     L w_next = w + L(T) * sign(e);
     apply_clamp(clamp_, w_next);
     store_channels(w_, i, w_next);

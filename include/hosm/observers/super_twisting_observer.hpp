@@ -57,7 +57,7 @@ class SuperTwistingObserver {
   /// (L a scalar channel or Lanes.)
   template <ChannelValue L>
   L estimate_channel(L sigma, int i) noexcept {
-    const L e = sigma - load_channels<L>(sigma_hat_, i);
+    const L e = flush_subnormal(L(sigma - load_channels<L>(sigma_hat_, i)));
     const L f_hat = L(rho1_) * sig_half(e) + L(rho0_) * load_channels<L>(w_, i);
     store_channels(error_, i, e);
     store_channels(f_hat_, i, f_hat);
@@ -67,8 +67,8 @@ class SuperTwistingObserver {
   template <ChannelValue L>
   void advance_channel(L, L u_applied, scalar_type T, int i) noexcept {
     store_channels(sigma_hat_, i,
-                   load_channels<L>(sigma_hat_, i) +
-                       L(T) * (load_channels<L>(f_hat_, i) + u_applied));
+                   flush_subnormal(L(load_channels<L>(sigma_hat_, i) +
+                                     L(T) * (load_channels<L>(f_hat_, i) + u_applied))));
     L w = load_channels<L>(w_, i) + L(T) * sign(load_channels<L>(error_, i));
     apply_clamp(clamp_, w);
     store_channels(w_, i, w);

@@ -183,3 +183,17 @@ foreach(hosm_special_dir IN ITEMS fuzz noexcept)
     add_subdirectory(${hosm_special_dir})
   endif()
 endforeach()
+
+# --- fast_math (issue 13): hosm refuses -ffinite-math-only (-ffast-math, -Ofast) with an
+# #error, and keeps its NaN policy under -ffast-math -fno-finite-math-only
+# (tests/fastmath/run_fast_math_test.cmake; compiles tests/fastmath/fast_math_nan_policy.cpp).
+if(NOT MSVC)
+  add_test(NAME fast_math
+    COMMAND "${CMAKE_COMMAND}"
+      "-DCXX=${CMAKE_CXX_COMPILER}"
+      "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/fastmath/fast_math_nan_policy.cpp"
+      "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fastmath"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/fastmath/run_fast_math_test.cmake")
+  set_tests_properties(fast_math PROPERTIES LABELS reliability TIMEOUT 900)
+endif()

@@ -4,6 +4,8 @@
 /// vector, one independent channel per row (the paper's "m independent first-order dynamics"
 /// after the diagonalization method, Section II).
 
+#include "hosm/core/ieee.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>

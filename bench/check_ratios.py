@@ -12,7 +12,14 @@ prints and checks:
   paper_loop/smooth/euler       / paper_loop_handwritten/smooth/euler         <= 1.05
   vector_channels/eq14/64 time_per_channel / vector_channels/eq14/1 ...       <= 1.00
 
-and that the library and hand-written paper runs end at the same sigma (same arithmetic).
+and that the library and hand-written paper runs end at the same sigma (same arithmetic);
+and, from bench/latency.cpp, for every law (eq14, eq18, eq19), signal (double, Vector4d)
+and input class (reaching, zero, subnormal, nan_burst, max):
+
+  latency/<law>/<signal>/<class> p99_ns / latency/<law>/<signal>/sliding p99_ns      <= 1.50
+
+(the p99 of single-update times; the ratio with the timer's own floor, latency/timer p50,
+subtracted from both is printed too, for information).
 With several files, the repetitions of all of them are pooled (and each file's ratios are
 printed too). Exit status 1 when a bound is missed or a benchmark is absent, 2 on bad input.
 Standard library only.
@@ -32,6 +39,10 @@ RATIOS = [
      "paper_loop_handwritten/smooth/euler", 1.05),
 ]
 CHANNELS = [1, 2, 4, 8, 16, 64]
+LATENCY_LAWS = ["eq14", "eq18", "eq19"]
+LATENCY_SIGNALS = ["double", "Vector4d"]
+LATENCY_CLASSES = ["reaching", "zero", "subnormal", "nan_burst", "max"]
+LATENCY_BOUND = 1.5
 
 
 def load(paths):
@@ -126,6 +137,47 @@ def check(runs, time_key, label):
     else:
         failures.append("missing vector_channels/eq14/1 or /64")
         print("  scaling: MISSING")
+    failures += check_latency(runs)
+    return failures
+
+
+def latency_name(law, signal, cls):
+    return f"latency/{law}/{signal}/{cls}/iterations:131072"
+
+
+def check_latency(runs):
+    """p99 of every input class <= 1.5 x the p99 of the sliding class; returns failures."""
+    failures = []
+    floor = median_counter(runs, "latency/timer/iterations:131072", "p50_ns")
+    print("  latency (median over repetitions of each counter, ns; ratio = p99 / p99(sliding)"
+          + (f"; timer floor {floor:.1f} ns" if floor is not None else "") + "):")
+    print(f"    {'law/signal/class':28s} {'p50':>8s} {'p99':>8s} {'p99.9':>8s} {'max':>10s}"
+          f" {'ratio':>6s} {'-floor':>6s}")
+    for law in LATENCY_LAWS:
+        for signal in LATENCY_SIGNALS:
+            ref = median_counter(runs, latency_name(law, signal, "sliding"), "p99_ns")
+            if ref is None:
+                failures.append(f"missing {latency_name(law, signal, 'sliding')}")
+                print(f"    {law}/{signal}: MISSING")
+                continue
+            for cls in ["sliding"] + LATENCY_CLASSES:
+                name = latency_name(law, signal, cls)
+                p = {c: median_counter(runs, name, c)
+                     for c in ("p50_ns", "p99_ns", "p999_ns", "max_ns")}
+                if p["p99_ns"] is None:
+                    failures.append(f"missing {name}")
+                    print(f"    {law}/{signal}/{cls}: MISSING")
+                    continue
+                ratio = p["p99_ns"] / ref
+                net = ""
+                if floor is not None and ref > floor:
+                    net = f"{(p['p99_ns'] - floor) / (ref - floor):6.2f}"
+                ok = ratio <= LATENCY_BOUND
+                print(f"    {law + '/' + signal + '/' + cls:28s} {p['p50_ns']:8.1f} "
+                      f"{p['p99_ns']:8.1f} {p['p999_ns']:8.1f} {p['max_ns']:10.1f} "
+                      f"{ratio:6.2f} {net:>6s} {'' if ok else 'MISSED'}")
+                if not ok:
+                    failures.append(f"{name} p99 = {ratio:.2f} x sliding > {LATENCY_BOUND}")
     return failures
 
 

@@ -55,16 +55,30 @@ template <std::floating_point S>
   return std::copysign(std::sqrt(std::fabs(x)), x);
 }
 
+namespace detail {
+/// std::cbrt(x) after flush_subnormal, at the cost of a cbrt of a normal number for every x:
+/// the C library returns ±0 at once but takes its full path for other values, which made an
+/// update in a deadband (σ_db = 0) cheaper than one outside it. ±0 (and a flushed subnormal)
+/// is handed to cbrt as 1 and the result replaced by the zero, with its sign.
+template <std::floating_point S>
+[[nodiscard]] inline S flushed_cbrt(S x) noexcept {
+  x = flush_subnormal(x);
+  const bool zero = x == S{0};
+  const S c = std::cbrt(zero ? S{1} : x);
+  return zero ? x : c;
+}
+}  // namespace detail
+
 /// |x|^⅓ · sign(x) = cbrt(x) exactly (the integrand of eq. 7).
 template <std::floating_point S>
 [[nodiscard]] inline S sig_third(S x) noexcept {
-  return std::cbrt(flush_subnormal(x));
+  return detail::flushed_cbrt(x);
 }
 
 /// |x|^⅔ · sign(x) = cbrt(x)² · sign(x) (the manifold integrand of eq. 16).
 template <std::floating_point S>
 [[nodiscard]] inline S sig_two_thirds(S x) noexcept {
-  const S c = std::cbrt(flush_subnormal(x));
+  const S c = detail::flushed_cbrt(x);
   return c * std::fabs(c);
 }
 

@@ -13,6 +13,7 @@
 
 #include "cli.hpp"
 
+#include "hosm/controllers/stability.hpp"
 #include "hosm/paper/scenarios.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
@@ -98,6 +99,19 @@ Options parse(int argc, char** argv, bool& help) {
   return o;
 }
 
+/// Gains that make the sampled loop unstable at a period of the sweep
+/// (hosm::check_stability): printed as warnings on stderr, not rejected.
+void warn_stability() {
+  for (const double T : hp::accuracy_sweep_periods) {
+    const std::string at = " at T = " + ex::to_text(T);
+    ex::print_stability_warnings(program, "smooth" + at, hosm::check_stability(hp::eq14_law<S>(), T));
+    ex::print_stability_warnings(program, "super_twisting" + at,
+                                 hosm::check_stability(hp::eq19_law<S>(), T));
+    ex::print_stability_warnings(program, "first_order" + at,
+                                 hosm::check_stability(hp::detail::first_order_law<S>(), T));
+  }
+}
+
 template <class Integ>
 int run(const Options& o) {
   ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
@@ -154,6 +168,7 @@ int main(int argc, char** argv) {
       print_help();
       return 0;
     }
+    warn_stability();
     return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
   });
 }

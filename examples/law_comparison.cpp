@@ -25,6 +25,7 @@
 
 #include <hosm/hosm.hpp>
 #include <hosm/analysis/analysis.hpp>
+#include <hosm/controllers/stability.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -131,6 +132,7 @@ struct Comparison {
   template <class MakeLaw>
   void add(std::string name, std::string gains, std::string source, MakeLaw make) {
     const auto controller = [&] { return hosm::sampled(make(), o.T); };
+    ex::print_stability_warnings(program, name, hosm::check_stability(controller()));
     Trace ideal = simulate(controller(), hosm::IdealActuator<S>{}, o.tf);
     Trace act = simulate(controller(), hosm::SecondOrderLag<S>{}, o.tf);
     Row row{std::move(name), std::move(gains), std::move(source), measure(ideal, o.T),

@@ -14,6 +14,8 @@
 #include "cli.hpp"
 
 #include "hosm/analysis/numeric_derivative.hpp"
+#include "hosm/controllers/stability.hpp"
+#include "hosm/sim/loop_settings.hpp"
 #include "hosm/paper/scenarios.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
@@ -124,6 +126,24 @@ void validate(const Options& o) {
                            ex::to_text(4.0 * r.sample_period) + " s, for " + name};
     ex::require_run_size(samples, r.substeps, "for " + name);
     if (const hosm::ConfigStatus c = r.check(); !c.ok()) throw ex::UsageError{c.message()};
+    if (const hosm::ConfigStatus c = hosm::check_loop_timing(r.sample_period, r.substeps); !c.ok())
+      throw ex::UsageError{c.message()};
+    if (const hosm::ConfigStatus c = hosm::check_loop_horizon(r.sample_period, r.substeps, r.tf);
+        !c.ok())
+      throw ex::UsageError{c.message()};
+  }
+}
+
+/// Gains that make the sampled loop unstable at the chosen T (hosm::check_stability): printed
+/// as warnings on stderr, not rejected.
+void warn_stability(const Options& o) {
+  for (const hp::Scenario s : o.scenarios) {
+    const S T = settings_for(s, o).sample_period;
+    const hosm::StabilityReport r =
+        s == hp::Scenario::smooth            ? hosm::check_stability(hp::eq14_law<S>(), T)
+        : s == hp::Scenario::smooth_actuator ? hosm::check_stability(hp::eq18_law<S>(), T)
+                                             : hosm::check_stability(hp::eq19_law<S>(), T);
+    ex::print_stability_warnings(program, std::string(hp::info(s).name), r);
   }
 }
 
@@ -235,6 +255,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     validate(o);
+    warn_stability(o);
     return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
   });
 }

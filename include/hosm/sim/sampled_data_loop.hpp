@@ -8,6 +8,7 @@
 #include "hosm/core/config_error.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/joint_state.hpp"
+#include "hosm/sim/loop_settings.hpp"
 
 #include <cmath>
 #include <concepts>
@@ -77,14 +78,15 @@ class SampledDataLoop {
   using actuator_state_type = typename A::state_type;
   using state_type = JointState<plant_state_type, actuator_state_type>;
 
-  /// Precondition: substeps ≥ 1 (else std::invalid_argument).
+  /// Precondition: check_loop_timing(T, substeps) (sim/loop_settings.hpp: 1 ≤ substeps ≤
+  /// 10⁶, T and τ = T/N in the range the scalar type resolves), else std::invalid_argument.
   SampledDataLoop(P plant, C controller, A actuator, int substeps)
       : plant_(std::move(plant)),
         controller_(std::move(controller)),
         actuator_(std::move(actuator)),
         substeps_(substeps),
         x_{plant_.initial_state(), actuator_.initial_state()} {
-    enforce(check(substeps));
+    enforce(check_loop_timing(controller_.sample_period(), substeps));
   }
 
   SampledDataLoop(P plant, C controller, int substeps)
@@ -92,18 +94,19 @@ class SampledDataLoop {
       : SampledDataLoop(std::move(plant), std::move(controller), A{}, substeps) {}
 
   [[nodiscard]] static ConfigStatus check(int substeps) noexcept {
-    return config::require(substeps >= 1, "SampledDataLoop", "substeps",
-                           static_cast<double>(substeps), ">= 1");
+    return config::require(substeps >= 1 && substeps <= loop_limits::max_substeps,
+                           "SampledDataLoop", "substeps", static_cast<double>(substeps),
+                           ">= 1 and at most 1e6 (hosm/sim/loop_settings.hpp)");
   }
   /// The checks of the two constructors' argument lists, for `try_make<SampledDataLoop>(...)`
   /// (no exceptions). Plant, controller and actuator were validated when they were built.
-  [[nodiscard]] static ConfigStatus check(const P&, const C&, const A&, int substeps) noexcept {
-    return check(substeps);
+  [[nodiscard]] static ConfigStatus check(const P&, const C& c, const A&, int substeps) noexcept {
+    return check_loop_timing(c.sample_period(), substeps);
   }
-  [[nodiscard]] static ConfigStatus check(const P&, const C&, int substeps) noexcept
+  [[nodiscard]] static ConfigStatus check(const P&, const C& c, int substeps) noexcept
     requires std::same_as<A, IdealActuator<signal_type>>
   {
-    return check(substeps);
+    return check_loop_timing(c.sample_period(), substeps);
   }
 
   /// Advance one sample period; `observe(LoopSample)` is called at t_k between the
@@ -137,14 +140,11 @@ class SampledDataLoop {
     return static_cast<std::int64_t>(std::ceil(ratio - 1e-9 * (ratio > 1.0 ? ratio : 1.0)));
   }
 
-  /// The check `run(tf)` and `samples_until(tf)` make, without throwing: tf finite, ≥ 0, and
-  /// at most 2^62 sample periods (so that the sample count fits the integer counter).
+  /// The check `run(tf)` and `samples_until(tf)` make, without throwing
+  /// (check_loop_horizon, sim/loop_settings.hpp): tf finite, ≥ 0, at most 2^62 and 1/ε
+  /// sample periods, and at most 10¹¹ plant sub-steps.
   [[nodiscard]] ConfigStatus check_horizon(scalar_type tf) const noexcept {
-    const ConfigStatus s = config::non_negative("SampledDataLoop", "tf", tf);
-    if (!s.ok()) return s;
-    const double ratio = static_cast<double>(tf) / static_cast<double>(controller_.sample_period());
-    return config::require(ratio <= 0x1p62, "SampledDataLoop", "tf", static_cast<double>(tf),
-                           "finite, >= 0 and at most 2^62 sample periods");
+    return check_loop_horizon(controller_.sample_period(), substeps_, tf);
   }
 
   /// Back to t = 0: plant and actuator at their initial states, controller reset.

@@ -263,7 +263,10 @@ TEST_CASE("A horizon of more than 2^62 samples is rejected: the sample count mus
                              Catch::Matchers::ContainsSubstring("'tf'") &&
                              Catch::Matchers::ContainsSubstring("2^62 sample periods")));
   }
-  CHECK(loop.check_horizon(0x1p61 * 1e-3).ok());
+  // Below 2^62 the run-length ceilings of sim/loop_settings.hpp apply (1/eps samples, 1e11
+  // sub-steps): 2^61 samples are refused as well, 10^9 samples of 10 sub-steps are not.
+  CHECK_FALSE(loop.check_horizon(0x1p61 * 1e-3).ok());
+  CHECK(loop.check_horizon(1e6).ok());
   CHECK(loop.samples_until(10.0) == 10000);
   CHECK(loop.sample_index() == 0);  // nothing ran
 }

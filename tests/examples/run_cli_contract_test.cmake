@@ -166,11 +166,14 @@ if(rc EQUAL 0)
 endif()
 expect_previous("${killed}" "paper_figures killed after 2 s" ON)
 
-# A prime-length u̇ window costs no more than a smooth one: tf = 199.983 s now finishes in
-# the time of any other 200 s run (it took 52 s before; the 1.2x bound itself is checked
-# without timing in test_chattering.cpp, measured figures are in the README).
+# A prime-length u̇ window costs no more than a smooth one: tf = 199.983 s (a window of
+# 99991 samples, prime) now finishes like any other 200 s run; its spectrum took ~2 minutes
+# before. One sub-step per sample keeps the simulation short (the window is the same), so
+# what is left is the measures' cost. The 1.2x bound itself is checked without timing in
+# test_chattering.cpp; measured run times are in the README.
 set(prime "${WORK_DIR}/prime")
 execute_process(COMMAND "${P}" --out "${prime}" --scenario super_twisting --tf 199.983
+  --substeps 1
   RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err TIMEOUT 60)
 if(NOT rc EQUAL 0 OR NOT EXISTS "${prime}/metrics.csv")
   fail("paper_figures --tf 199.983 exited with '${rc}' (${err})")

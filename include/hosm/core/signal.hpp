@@ -5,6 +5,8 @@
 /// after the diagonalization method, Section II).
 /// Equations: `docs/equations.md#eq-1` (one channel per sliding variable).
 
+#include "hosm/core/ieee.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>

@@ -1,6 +1,9 @@
-// accuracy_order: the paper's headline claim, |σ| = O(T²) for second-order sliding, measured.
+// accuracy_order: the paper's headline claim, |σ| = O(T²) for second-order sliding, measured,
+// over the paper's range of T and asymptotically.
 //
 //   accuracy_order [--out DIR] [--integrator euler|rk4] [--substeps N] [--tf SECONDS]
+//                  [--asymptotic-full | --no-asymptotic] [--asymptotic-tf SECONDS]
+//                  [--asymptotic-substeps N]
 //
 // Sweeps the sample period T over {4, 2, 1, 0.5, 0.25}·10⁻³ s with τ = T/N (N = 100) for the
 // smooth law (eq. 14, scenario `smooth`), super-twisting (eq. 19, `super_twisting`) and the
@@ -8,11 +11,20 @@
 // and writes into DIR (default ./paper-output):
 //   accuracy_order.csv         scenario,T,max_abs_sigma   (max |σ| over [tf/2, tf])
 //   accuracy_order_slopes.csv  scenario,slope             (least squares, log-log)
-// then prints the slopes against the paper's claims with PASS/FAIL. The log-log figure
-// (accuracy_order.png) is drawn by examples/plot_paper.py.
+// then prints the slopes against the paper's claims with PASS/FAIL.
+//
+// Then the asymptotic sweep (hosm/paper/accuracy_chain.hpp): smooth, smooth_no_filter and
+// super_twisting with RK4 (2 sub-steps), 60 s runs (measures over [30, 60] s), T = 4e-3·4⁻ⁱ
+// down to 3.9e-6 s (--asymptotic-full: every octave, 4e-3·2⁻ⁱ), the chain of quantities
+// (observer error, filter stages, max|dε/dt|, max|σ|), and writes
+//   accuracy_order_asymptotic.csv         scenario,quantity,T_min,T_max,slope  (per range)
+//   accuracy_order_asymptotic_points.csv  scenario,quantity,T,value
+// and prints the asymptotic claims with PASS/FAIL. The log-log figures (accuracy_order.png,
+// accuracy_order_asymptotic.png) are drawn by examples/plot_paper.py.
 
 #include "cli.hpp"
 
+#include "hosm/paper/accuracy_chain.hpp"
 #include "hosm/paper/scenarios.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
@@ -21,6 +33,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +58,14 @@ void print_help() {
       "  --substeps N         plant sub-steps per sample (default: 100)\n"
       "  --tf SECONDS         run length for every law, >= 0.016 (default: the paper's,\n"
       "                       10 s for smooth and first_order, 20 s for super_twisting)\n"
+      "\n"
+      "Then the asymptotic sweep of smooth, smooth_no_filter and super_twisting (RK4),\n"
+      "written to accuracy_order_asymptotic.csv and accuracy_order_asymptotic_points.csv:\n"
+      "  --asymptotic-full    every octave 4e-3*2^-i, i = 0..10 (default: every second one,\n"
+      "                       4e-3*4^-i, i = 0..5); both end at 3.9e-6 s\n"
+      "  --asymptotic-tf S    run length of the asymptotic sweep, >= 1 (default: 60 s)\n"
+      "  --asymptotic-substeps N  RK4 sub-steps per sample (default: 2)\n"
+      "  --no-asymptotic      skip the asymptotic sweep\n"
       "  --help               this text\n");
 }
 
@@ -53,10 +74,16 @@ struct Options {
   int substeps = 100;
   std::optional<S> tf;
   bool rk4 = false;
+  bool asymptotic = true;
+  bool asymptotic_full = false;
+  hp::AsymptoticSettings asymptotic_settings{};
 };
 
 Options parse(int argc, char** argv, bool& help) {
-  const ex::CommandLine cl(argc, argv, {"out", "integrator", "substeps", "tf"}, {"help"});
+  const ex::CommandLine cl(argc, argv,
+                           {"out", "integrator", "substeps", "tf", "asymptotic-tf",
+                            "asymptotic-substeps"},
+                           {"help", "asymptotic-full", "no-asymptotic"});
   Options o;
   help = cl.has("help");
   if (const auto v = cl.last("out")) {
@@ -80,6 +107,17 @@ Options parse(int argc, char** argv, bool& help) {
                            *v + "'"};
     if (*o.tf > 1000.0) throw ex::UsageError{"--tf must be at most 1000 s, got '" + *v + "'"};
   }
+  o.asymptotic_full = cl.has("asymptotic-full");
+  o.asymptotic = !cl.has("no-asymptotic");
+  if (o.asymptotic_full && !o.asymptotic)
+    throw ex::UsageError{"--asymptotic-full and --no-asymptotic exclude each other"};
+  if (const auto v = cl.last("asymptotic-tf")) {
+    o.asymptotic_settings.tf = ex::parse_positive("asymptotic-tf", *v);
+    if (o.asymptotic_settings.tf < 1.0 || o.asymptotic_settings.tf > 1000.0)
+      throw ex::UsageError{"--asymptotic-tf must be in [1, 1000] s, got '" + *v + "'"};
+  }
+  if (const auto v = cl.last("asymptotic-substeps"))
+    o.asymptotic_settings.substeps = ex::parse_count("asymptotic-substeps", *v, 1000);
   return o;
 }
 
@@ -123,6 +161,68 @@ int run(const Options& o) {
   return 0;
 }
 
+/// The asymptotic sweep: one task per scenario (they share nothing), then the CSV files.
+int run_asymptotic(const Options& o) {
+  std::vector<S> periods;
+  for (std::size_t i = 0; i < hp::asymptotic_sweep_periods.size(); ++i)
+    if (o.asymptotic_full || i % 2 == 0) periods.push_back(hp::asymptotic_sweep_periods[i]);
+  const hp::AsymptoticSettings& a = o.asymptotic_settings;
+  std::printf("\nasymptotic sweep: integrator rk4, tau = T/%d, tf = %s s (measures over the "
+              "second half), %zu periods %s ... %s s\n",
+              a.substeps, ex::to_text(a.tf).c_str(), periods.size(),
+              ex::to_text(periods.front()).c_str(), ex::to_text(periods.back()).c_str());
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::future<hp::ChainSweep<S>>> tasks;
+  for (const hp::Scenario s : hp::asymptotic_scenarios)
+    tasks.push_back(std::async(std::launch::async, [s, &periods, &a] {
+      return hp::chain_sweep<hosm::RK4, S>(s, std::span<const S>(periods), a);
+    }));
+  std::vector<hp::ChainSweep<S>> sweeps;
+  for (auto& t : tasks) sweeps.push_back(t.get());
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+
+  ex::make_output_directory(o.out);
+  ex::OutputFile slopes(o.out / "accuracy_order_asymptotic.csv");
+  std::fputs("scenario,quantity,T_min,T_max,slope\n", slopes.get());
+  ex::OutputFile points(o.out / "accuracy_order_asymptotic_points.csv");
+  std::fputs("scenario,quantity,T,value\n", points.get());
+  std::printf("%-17s %-20s", "scenario", "quantity");
+  for (const S T : periods) std::printf(" %10s", ex::to_text(T).c_str());
+  for (const auto& r : hp::asymptotic_ranges) std::printf(" %10s", std::string(r.name).c_str());
+  std::printf("\n");
+  for (const auto& w : sweeps) {
+    const std::string scenario(hp::info(w.scenario).name);
+    for (const hp::ChainQuantity q : hp::chain_quantities) {
+      if (!w.measures.front()[q]) continue;
+      const std::string quantity(hp::name(q));
+      std::printf("%-17s %-20s", scenario.c_str(), quantity.c_str());
+      for (std::size_t i = 0; i < w.periods.size(); ++i) {
+        std::printf(" %10.3e", *w.measures[i][q]);
+        std::fprintf(points.get(), "%s,%s,%.9g,%.9g\n", scenario.c_str(), quantity.c_str(),
+                     w.periods[i], *w.measures[i][q]);
+      }
+      for (const auto& r : hp::asymptotic_ranges) {
+        const auto slope = w.slope(q, r.T_min, r.T_max);
+        std::printf(" %10.3f", slope.value_or(S(0)));
+        if (slope)
+          std::fprintf(slopes.get(), "%s,%s,%.9g,%.9g,%.6f\n", scenario.c_str(), quantity.c_str(),
+                       r.T_min, r.T_max, *slope);
+      }
+      std::printf("\n");
+    }
+  }
+  slopes.close();
+  points.close();
+  std::printf("(%.1f s)\n\nWhat holds asymptotically%s:\n", took.count(),
+              (a.tf != hp::AsymptoticSettings{}.tf || a.substeps != hp::AsymptoticSettings{}.substeps)
+                  ? " -- NOTE: settings differ from the default"
+                  : "");
+  ex::print_claims(hp::asymptotic_claims<S>(sweeps));
+  std::printf("\nwritten: %s, %s\n", (o.out / "accuracy_order_asymptotic.csv").string().c_str(),
+              (o.out / "accuracy_order_asymptotic_points.csv").string().c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,6 +233,8 @@ int main(int argc, char** argv) {
       print_help();
       return 0;
     }
-    return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
+    const int status = o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
+    if (status != 0 || !o.asymptotic) return status;
+    return run_asymptotic(o);
   });
 }

@@ -14,6 +14,8 @@
 #include "hosm/filters/filter_cascade.hpp"
 #include "hosm/observers/super_twisting_observer.hpp"
 
+#include <utility>
+
 namespace hosm::paper {
 
 /// −f̂_smooth with the observer of eq. (15) (ρ1 = 3, ρ0 = 4) and the cascade of eq. (16).
@@ -49,6 +51,51 @@ template <Signal V>
   return Linear<V>{S(10)} + SuperTwisting<V>{S(1.05), S(1.4)};
 }
 
+/// −f̂: eq. (11) with the observer's raw estimate and no low-pass filter, the study variant of
+/// the accuracy-order sweep (scenario `smooth_no_filter`). output: f̂_k = observer.estimate(σ_k),
+/// return −f̂_k; advance: observer.advance(σ_k, u_applied, T). `estimate()` and
+/// `smooth_estimate()` both return f̂_k (there is no f̂_smooth). Models ControlLaw.
+template <DisturbanceObserver Observer>
+class ObserverCompensation {
+ public:
+  using signal_type = typename Observer::signal_type;
+  using scalar_type = scalar_of<signal_type>;
+
+  explicit ObserverCompensation(Observer observer) : observer_(std::move(observer)) {}
+
+  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+    f_hat_ = observer_.estimate(s.sigma);
+    return signal_type(-f_hat_);
+  }
+  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+    observer_.advance(s.sigma, u_applied, s.period);
+  }
+  void reset() {
+    observer_.reset();
+    f_hat_ = zero_signal<signal_type>();
+  }
+
+  /// f̂_k of the last output.
+  [[nodiscard]] const signal_type& estimate() const noexcept { return f_hat_; }
+  /// f̂_k as well: the term applies the raw estimate.
+  [[nodiscard]] const signal_type& smooth_estimate() const noexcept { return f_hat_; }
+  [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
+
+ private:
+  Observer observer_;
+  signal_type f_hat_ = zero_signal<signal_type>();
+};
+
+/// Eq. (14) with the raw observer estimate instead of f̂_smooth (no filter cascade (16)):
+/// u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓dτ − f̂, observer (15) with ρ1 = 3, ρ0 = 4. Not a law
+/// of the paper: the contrast that shows what the cascade costs in accuracy order.
+template <Signal V>
+[[nodiscard]] auto eq14_no_filter_law() {
+  using S = scalar_of<V>;
+  return Linear<V>{S(10)} + SmoothPI<V>{S(0.05), S(5)} +
+         ObserverCompensation{SuperTwistingObserver<V>{S(3), S(4)}};
+}
+
 template <Signal V>
 using Eq14Law = decltype(eq14_law<V>());
 template <Signal V>
@@ -60,6 +107,14 @@ using Eq19Law = decltype(eq19_law<V>());
 template <Signal V>
 [[nodiscard]] SampledController<Eq14Law<V>> eq14(scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq14_law<V>(), T};
+}
+template <Signal V>
+using Eq14NoFilterLaw = decltype(eq14_no_filter_law<V>());
+/// Eq. (14) without the filter cascade, at sample period T.
+template <Signal V>
+[[nodiscard]] SampledController<Eq14NoFilterLaw<V>> eq14_no_filter(
+    scalar_of<V> T = scalar_of<V>(1e-3)) {
+  return {eq14_no_filter_law<V>(), T};
 }
 template <Signal V>
 [[nodiscard]] SampledController<Eq18Law<V>> eq18(scalar_of<V> T = scalar_of<V>(1e-3)) {

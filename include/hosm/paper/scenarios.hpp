@@ -47,6 +47,7 @@ enum class Scenario {
   super_twisting,           ///< eq. 19, no actuator (Figs. 6–7)
   super_twisting_actuator,  ///< eq. 19, actuator 17 (Figs. 8–9)
   first_order,              ///< −10σ − 1.05·sig(σ)^½ (eq. 4 + the linear term), no actuator
+  smooth_no_filter,         ///< eq. 14 with the raw f̂ instead of f̂_smooth (no filter 16)
 };
 
 /// What a scenario is: its command-line name, law, actuator, the paper's run length and the
@@ -62,7 +63,7 @@ struct ScenarioInfo {
 };
 
 /// Every scenario, in the order of the enum.
-inline constexpr std::array<ScenarioInfo, 5> scenario_table{{
+inline constexpr std::array<ScenarioInfo, 6> scenario_table{{
     {Scenario::smooth, "smooth", "eq. 14 + observer (15) + filter (16)", "none", "1-3", 10.0,
      true},
     {Scenario::smooth_actuator, "smooth_actuator",
@@ -74,6 +75,8 @@ inline constexpr std::array<ScenarioInfo, 5> scenario_table{{
      "eq. 17, 1/(0.001 s + 1)^2", "8-9", 20.0, false},
     {Scenario::first_order, "first_order", "-10 sigma - 1.05 sig(sigma)^1/2 (eq. 4)", "none", "",
      10.0, false},
+    {Scenario::smooth_no_filter, "smooth_no_filter",
+     "eq. 14 with the raw observer estimate f_hat (15), no filter (16)", "none", "", 10.0, true},
 }};
 
 /// The four scenarios of the paper's Section VII, in the order of its figures.
@@ -265,6 +268,8 @@ template <class Integ = Euler, std::floating_point S = double>
       return detail::record_run<Integ>(id, settings, eq19<S>(T), IdealActuator<S>{});
     case Scenario::super_twisting_actuator:
       return detail::record_run<Integ>(id, settings, eq19<S>(T), SecondOrderLag<S>{});
+    case Scenario::smooth_no_filter:
+      return detail::record_run<Integ>(id, settings, eq14_no_filter<S>(T), IdealActuator<S>{});
     case Scenario::first_order:
       break;
   }

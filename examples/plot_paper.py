@@ -4,8 +4,9 @@
     plot_paper.py --out DIR [--figures DIR2]
 
 Reads what `paper_figures` and `accuracy_order` wrote into DIR (trace_<scenario>.csv,
-accuracy_order.csv, accuracy_order_slopes.csv) and writes fig1.png ... fig9.png and
-accuracy_order.png into DIR2 (default DIR). Each figure has the content and the axes of the
+accuracy_order.csv, accuracy_order_slopes.csv, accuracy_order_asymptotic.csv,
+accuracy_order_asymptotic_points.csv) and writes fig1.png ... fig9.png, accuracy_order.png and
+accuracy_order_asymptotic.png into DIR2 (default DIR). Each figure has the content and the axes of the
 paper's figure of the same number; a figure whose data is missing is skipped with a note.
 Needs matplotlib (and numpy, which it depends on); without it, prints one line saying how to
 install it and exits with status 3.
@@ -170,6 +171,76 @@ def plot_accuracy(data_dir, out_dir):
     save(fig, os.path.join(out_dir, "accuracy_order.png"))
 
 
+ASYMPTOTIC_LABELS = {
+    "observer_error": "observer |f \u2212 f\u0302|",
+    "filter_stage1_error": "stage 1 |f\u0304 \u2212 z3|",
+    "filter_stage2_error": "stage 2 |z3 \u2212 z1|",
+    "max_abs_eps_rate": "|d\u03b5/dt|",
+    "max_abs_sigma": "|\u03c3|",
+}
+
+
+def plot_accuracy_asymptotic(data_dir, out_dir):
+    """accuracy_order_asymptotic.png: max|sigma| of smooth, smooth_no_filter and super_twisting
+    down to T = 3.9e-6 s (left), and the chain of quantities of smooth (right), each labelled
+    with its slope over the paper's range and over the asymptotic range."""
+    points = os.path.join(data_dir, "accuracy_order_asymptotic_points.csv")
+    slopes_path = os.path.join(data_dir, "accuracy_order_asymptotic.csv")
+    if not (os.path.exists(points) and os.path.exists(slopes_path)):
+        print(f"plot_paper.py: {points} or {slopes_path} missing, "
+              "skipping accuracy_order_asymptotic.png")
+        return
+    series = {}
+    with open(points, newline="") as f:
+        for r in csv.DictReader(f):
+            key = (r["scenario"], r["quantity"])
+            series.setdefault(key, ([], []))
+            series[key][0].append(float(r["T"]))
+            series[key][1].append(float(r["value"]))
+    slopes = {}
+    with open(slopes_path, newline="") as f:
+        for r in csv.DictReader(f):
+            slopes.setdefault((r["scenario"], r["quantity"]), []).append(
+                (float(r["T_max"]), float(r["slope"])))
+
+    def label(name, key):
+        parts = [f"{s:.2f}" for _, s in sorted(slopes.get(key, []), reverse=True)]
+        return f"{name} ({' / '.join(parts)})" if parts else name
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=FIGSIZE, dpi=DPI)
+    for ax in (left, right):
+        ax.axvline(2.5e-4, color="0.6", linewidth=0.8, linestyle="--")
+        ax.grid(True, which="major", linewidth=0.4, alpha=0.5)
+        ax.set_xlabel("sample period T (s)", fontsize=8)
+        ax.tick_params(labelsize=7)
+    for scenario, marker in (("smooth", "o"), ("smooth_no_filter", "s"),
+                             ("super_twisting", "^")):
+        key = (scenario, "max_abs_sigma")
+        if key in series:
+            T, v = series[key]
+            left.loglog(T, v, marker=marker, markersize=3, linewidth=1.1,
+                        label=label(scenario, key))
+    key = ("super_twisting", "max_abs_sigma")
+    if key in series:
+        T, v = series[key]
+        ref = min(range(len(T)), key=lambda i: T[i])
+        for p, style in ((2, ":"), (1.5, "-.")):
+            left.loglog(T, [0.1 * v[ref] * (x / T[ref]) ** p for x in T], color="0.45",
+                        linestyle=style, linewidth=0.9, label=f"$\\propto T^{{{p:g}}}$")
+    left.set_ylabel("max |\u03c3| over [tf/2, tf]", fontsize=8)
+    left.set_title("max|\u03c3| (slope paper range / asymptotic)", fontsize=8)
+    left.legend(fontsize=6, loc="lower right")
+    for quantity, name in ASYMPTOTIC_LABELS.items():
+        key = ("smooth", quantity)
+        if key in series:
+            T, v = series[key]
+            right.loglog(T, v, marker="o", markersize=3, linewidth=1.1, label=label(name, key))
+    right.set_title("smooth: the chain observer \u2192 filter \u2192 \u03b5 \u2192 \u03c3",
+                    fontsize=8)
+    right.legend(fontsize=6, loc="lower right")
+    save(fig, os.path.join(out_dir, "accuracy_order_asymptotic.png"))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True,
@@ -194,6 +265,7 @@ def main():
             continue
         plot_trace_figure(number, traces[scenario], out_dir)
     plot_accuracy(data_dir, out_dir)
+    plot_accuracy_asymptotic(data_dir, out_dir)
     return 0
 
 

@@ -123,6 +123,12 @@ foreach(hosm_test_source IN LISTS hosm_test_sources)
   hosm_add_test("${hosm_test_source}")
 endforeach()
 
+# The asymptotic accuracy-order claims (issue 18) run ~10^7 loop steps per scenario: built
+# with -O2 even in Debug, so that the test preset stays affordable (a few seconds each).
+if(TARGET test_paper_accuracy_asymptotic)
+  target_compile_options(test_paper_accuracy_asymptotic PRIVATE $<$<CONFIG:Debug>:-O2>)
+endif()
+
 # --- compile-only static_assert tests
 file(GLOB_RECURSE hosm_static_test_sources CONFIGURE_DEPENDS
   RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -3,7 +3,7 @@
 
     check_figures.py DIR
 
-Every one of fig1.png ... fig9.png and accuracy_order.png must exist in DIR, be a PNG image of
+Every one of fig1.png ... fig9.png, accuracy_order.png and accuracy_order_asymptotic.png must exist in DIR, be a PNG image of
 the size plot_paper.py draws (700 x 420 pixels), and not be blank: enough of it differs from the
 white background, and the plotted data (coloured, non-grey pixels) covers a real part of it.
 Exits 0 when all pass, 1 otherwise, printing one line per figure.
@@ -15,7 +15,8 @@ import sys
 import matplotlib.image as mpimg
 import numpy as np
 
-NAMES = [f"fig{i}.png" for i in range(1, 10)] + ["accuracy_order.png"]
+NAMES = [f"fig{i}.png" for i in range(1, 10)] + ["accuracy_order.png",
+                                                  "accuracy_order_asymptotic.png"]
 WIDTH, HEIGHT = 700, 420
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

@@ -26,7 +26,7 @@ function(run)
 endfunction()
 
 run("${PAPER_FIGURES}" --out "${data}" --tf 2)
-run("${ACCURACY_ORDER}" --out "${data}" --tf 0.5)
+run("${ACCURACY_ORDER}" --out "${data}" --tf 0.5 --asymptotic-tf 1)
 run("${CMAKE_COMMAND}" -E env MPLBACKEND=Agg
   "${PYTHON}" "${PLOT_SCRIPT}" --out "${data}" --figures "${figures}")
 run("${PYTHON}" "${CHECK_SCRIPT}" "${figures}")

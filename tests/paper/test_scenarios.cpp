@@ -114,8 +114,11 @@ void check_accuracy_order() {
   REQUIRE(smooth.scenario == hp::Scenario::smooth);
   REQUIRE(st.scenario == hp::Scenario::super_twisting);
   REQUIRE(first.scenario == hp::Scenario::first_order);
-  // Second-order sliding: |sigma| = O(T^2) (Sections IV, VII).
-  CHECK(smooth.slope >= 1.8);
+  // Over the paper's range the smooth law's slope is about 3: pre-asymptotic (the asymptotic
+  // orders, 1.5 with the filter cascade and 2 without, are checked in
+  // test_accuracy_asymptotic.cpp). Super-twisting: |sigma| ~ T^2 (Section IV).
+  CHECK(smooth.slope >= 2.5);
+  CHECK(smooth.slope <= 3.5);
   CHECK(st.slope >= 1.8);
   // The first-order law (4): its band is set by L and rho, not by T (Section III).
   CHECK(first.slope <= 1.3);
@@ -130,13 +133,14 @@ void check_accuracy_order() {
 
 }  // namespace
 
-TEST_CASE("scenario table: the paper's four scenarios and the first-order contrast",
+TEST_CASE("scenario table: the paper's four scenarios, the first-order and the no-filter contrasts",
           "[paper][scenarios]") {
   CHECK(hp::info(hp::Scenario::smooth).name == "smooth");
   CHECK(hp::info(hp::Scenario::smooth_actuator).name == "smooth_actuator");
   CHECK(hp::info(hp::Scenario::super_twisting).name == "super_twisting");
   CHECK(hp::info(hp::Scenario::super_twisting_actuator).name == "super_twisting_actuator");
   CHECK(hp::info(hp::Scenario::first_order).name == "first_order");
+  CHECK(hp::info(hp::Scenario::smooth_no_filter).name == "smooth_no_filter");
   for (const auto& i : hp::scenario_table) {
     CHECK(hp::info(i.id).name == i.name);  // the table is in the order of the enum
     CHECK(hp::scenario_from_name(i.name) == i.id);
@@ -270,12 +274,12 @@ TEST_CASE("paper claims hold with RK4", "[paper][scenarios][claims]") {
   check_paper_claims<hosm::RK4>();
 }
 
-TEST_CASE("accuracy order with Euler: slope >= 1.8 for second-order sliding and <= 1.3 first order",
+TEST_CASE("accuracy order with Euler, paper's range: smooth ~3, super-twisting >= 1.8, first order <= 1.3",
           "[paper][scenarios][accuracy]") {
   check_accuracy_order<hosm::Euler>();
 }
 
-TEST_CASE("accuracy order with RK4: slope >= 1.8 for second-order sliding and <= 1.3 first order",
+TEST_CASE("accuracy order with RK4, paper's range: smooth ~3, super-twisting >= 1.8, first order <= 1.3",
           "[paper][scenarios][accuracy]") {
   check_accuracy_order<hosm::RK4>();
 }

@@ -39,8 +39,9 @@
 
 namespace hosm::paper {
 
-/// The scenarios: the four of the paper's Section VII (paper-spec table) and the first-order
-/// law of eq. (4) as the contrast of the accuracy-order sweep (Section III).
+/// The scenarios: the four of the paper's Section VII (paper-spec table), the first-order law
+/// of eq. (4) as the contrast of the accuracy-order sweep (Section III), and eq. (14) without
+/// its filter cascade, the contrast of the asymptotic sweep (hosm/paper/accuracy_chain.hpp).
 enum class Scenario {
   smooth,                   ///< eq. 14 + observer 15 + filter 16, no actuator (Figs. 1–3)
   smooth_actuator,          ///< eq. 18 (deadband) + observer + filter, actuator 17 (Figs. 4–5)
@@ -447,8 +448,14 @@ template <std::floating_point S>
   return claims;
 }
 
-/// The accuracy-order claims (Sections III, IV, VII): slope ≥ 1.8 for the second-order laws
-/// (smooth, super_twisting: |σ| = O(T²)), ≤ 1.3 for the first-order law (eq. 4).
+/// The accuracy-order claims over the paper's sweep (T = 4·10⁻³ … 2.5·10⁻⁴ s, Sections III,
+/// IV, VII):
+///  smooth: slope in [2.5, 3.5]. The paper states O(T²); over this range the measure is
+///          pre-asymptotic (≈ 3: the sampled PI's own limit cycle and the response to the
+///          filter's ripple, both faster than T²); below 2.5·10⁻⁴ s the order is ≈ 1.5 with
+///          the filter cascade and ≈ 2 without it (asymptotic_claims, accuracy_chain.hpp);
+///  super_twisting: slope ≥ 1.8 (|σ| ~ T²);
+///  first_order: slope ≤ 1.3 (band set by L/ρ, not by T).
 template <std::floating_point S>
 [[nodiscard]] std::vector<ClaimCheck> accuracy_claims(std::span<const AccuracySweep<S>> sweeps) {
   std::vector<ClaimCheck> claims;
@@ -456,9 +463,12 @@ template <std::floating_point S>
     const double slope = static_cast<double>(s.slope);
     switch (s.scenario) {
       case Scenario::smooth:
-        claims.push_back({"Sec. VII", "smooth law (14): accuracy O(T^2)",
+        claims.push_back({"Sec. VII", "smooth law (14), paper's range: slope ~3 (pre-asymptotic)",
                           "smooth: slope of log max|sigma| vs log T", slope,
-                          Relation::greater_equal, 1.8});
+                          Relation::greater_equal, 2.5});
+        claims.push_back({"Sec. VII", "smooth law (14), paper's range: slope ~3 (pre-asymptotic)",
+                          "smooth: slope of log max|sigma| vs log T", slope,
+                          Relation::less_equal, 3.5});
         break;
       case Scenario::super_twisting:
         claims.push_back({"Sec. IV", "super-twisting (6): accuracy ~T^2",

@@ -13,8 +13,8 @@
 //   accuracy_order_slopes.csv  scenario,slope             (least squares, log-log)
 // then prints the slopes against the paper's claims with PASS/FAIL.
 //
-// Then the asymptotic sweep (hosm/paper/accuracy_chain.hpp): smooth, smooth_no_filter and
-// super_twisting with RK4 (2 sub-steps), 60 s runs (measures over [30, 60] s), T = 4e-3·4⁻ⁱ
+// Then the asymptotic sweep (hosm/paper/accuracy_chain.hpp): smooth, smooth_no_filter,
+// smooth_levant_filter and super_twisting with RK4 (2 sub-steps), 120 s runs (measures over [60, 120] s), T = 4e-3·4⁻ⁱ
 // down to 3.9e-6 s (--asymptotic-full: every octave, 4e-3·2⁻ⁱ), the chain of quantities
 // (observer error, filter stages, max|dε/dt|, max|σ|), and writes
 //   accuracy_order_asymptotic.csv         scenario,quantity,T_min,T_max,slope  (per range)
@@ -59,11 +59,12 @@ void print_help() {
       "  --tf SECONDS         run length for every law, >= 0.016 (default: the paper's,\n"
       "                       10 s for smooth and first_order, 20 s for super_twisting)\n"
       "\n"
-      "Then the asymptotic sweep of smooth, smooth_no_filter and super_twisting (RK4),\n"
+      "Then the asymptotic sweep of smooth, smooth_no_filter, smooth_levant_filter and\n"
+      "super_twisting (RK4),\n"
       "written to accuracy_order_asymptotic.csv and accuracy_order_asymptotic_points.csv:\n"
       "  --asymptotic-full    every octave 4e-3*2^-i, i = 0..10 (default: every second one,\n"
       "                       4e-3*4^-i, i = 0..5); both end at 3.9e-6 s\n"
-      "  --asymptotic-tf S    run length of the asymptotic sweep, >= 1 (default: 60 s)\n"
+      "  --asymptotic-tf S    run length of the asymptotic sweep, >= 1 (default: 120 s)\n"
       "  --asymptotic-substeps N  RK4 sub-steps per sample (default: 2)\n"
       "  --no-asymptotic      skip the asymptotic sweep\n"
       "  --help               this text\n");

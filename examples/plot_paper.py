@@ -181,7 +181,8 @@ ASYMPTOTIC_LABELS = {
 
 
 def plot_accuracy_asymptotic(data_dir, out_dir):
-    """accuracy_order_asymptotic.png: max|sigma| of smooth, smooth_no_filter and super_twisting
+    """accuracy_order_asymptotic.png: max|sigma| of smooth, smooth_no_filter,
+    smooth_levant_filter and super_twisting
     down to T = 3.9e-6 s (left), and the chain of quantities of smooth (right), each labelled
     with its slope over the paper's range and over the asymptotic range."""
     points = os.path.join(data_dir, "accuracy_order_asymptotic_points.csv")
@@ -214,7 +215,7 @@ def plot_accuracy_asymptotic(data_dir, out_dir):
         ax.set_xlabel("sample period T (s)", fontsize=8)
         ax.tick_params(labelsize=7)
     for scenario, marker in (("smooth", "o"), ("smooth_no_filter", "s"),
-                             ("super_twisting", "^")):
+                             ("smooth_levant_filter", "D"), ("super_twisting", "^")):
         key = (scenario, "max_abs_sigma")
         if key in series:
             T, v = series[key]

@@ -151,8 +151,8 @@ template <class Integ, std::floating_point S, class C>
 
 }  // namespace detail
 
-/// Runs scenario `id` (one without the actuator: smooth, smooth_no_filter, super_twisting,
-/// first_order) with `settings` and the plant integrator `Integ`, and measures the chain.
+/// Runs scenario `id` (one without the actuator: smooth, smooth_no_filter,
+/// smooth_levant_filter, super_twisting, first_order) with `settings` and the plant integrator `Integ`, and measures the chain.
 /// @throws std::invalid_argument if settings.check() fails or `id` has the actuator (f̄ is
 ///         then not the mean of f over the held interval).
 template <class Integ = RK4, std::floating_point S = double>
@@ -162,6 +162,8 @@ template <class Integ = RK4, std::floating_point S = double>
   switch (id) {
     case Scenario::smooth: return detail::chain_run<Integ>(settings, eq14<S>(T));
     case Scenario::smooth_no_filter: return detail::chain_run<Integ>(settings, eq14_no_filter<S>(T));
+    case Scenario::smooth_levant_filter:
+      return detail::chain_run<Integ>(settings, eq14_levant_filter<S>(T));
     case Scenario::super_twisting: return detail::chain_run<Integ>(settings, eq19<S>(T));
     case Scenario::first_order:
       return detail::chain_run<Integ>(settings, sampled(detail::first_order_law<S>(), T));
@@ -174,8 +176,9 @@ template <class Integ = RK4, std::floating_point S = double>
 }
 
 /// The scenarios of the asymptotic sweep.
-inline constexpr std::array<Scenario, 3> asymptotic_scenarios{
-    Scenario::smooth, Scenario::smooth_no_filter, Scenario::super_twisting};
+inline constexpr std::array<Scenario, 4> asymptotic_scenarios{
+    Scenario::smooth, Scenario::smooth_no_filter, Scenario::smooth_levant_filter,
+    Scenario::super_twisting};
 
 /// The two ranges of T over which slopes are fitted: the paper's sweep (4·10⁻³ … 2.5·10⁻⁴ s)
 /// and the asymptotic range (2.5·10⁻⁴ … 3.9·10⁻⁶ s = 10⁻³/256).
@@ -189,16 +192,21 @@ inline constexpr std::array<PeriodRange, 2> asymptotic_ranges{{
     {"asymptotic", 1e-3 / 256.0, 0.25e-3},
 }};
 
-/// The sample periods of the workflow's sweep: 4·10⁻³·2⁻ⁱ, i = 0…10 (4e-3 … 3.9e-6 s).
+/// The sample periods of the full sweep: 4·10⁻³·2⁻ⁱ, i = 0…10 (4e-3 … 3.9e-6 s); the
+/// workflow's sweep takes every second one (4·10⁻³·4⁻ⁱ).
 inline constexpr std::array<double, 11> asymptotic_sweep_periods{
     4e-3, 2e-3, 1e-3, 0.5e-3, 0.25e-3, 1.25e-4, 6.25e-5, 3.125e-5, 1.5625e-5, 7.8125e-6,
     3.90625e-6};
 
 /// The settings of the asymptotic sweep: RK4 with `substeps` sub-steps (τ = T/N), a run of
-/// `tf` seconds (the measures over its second half), σ(0) = 1.
+/// `tf` seconds (the measures over its second half), σ(0) = 1. For T ≤ 10⁻⁴ s the smooth
+/// law's σ comes in bursts twice per period of f (every π s) whose height is modulated slowly
+/// (10 s maxima vary up to 9×, over ~70 s at T = 1.6·10⁻⁵ s): a 60 s window [60, 120] s holds
+/// about 19 burst passages and one modulation. With N = 2 the chain agrees with N = 8 to all
+/// printed digits for T ≤ 2.5·10⁻⁴ s.
 struct AsymptoticSettings {
   int substeps = 2;
-  double tf = 60.0;
+  double tf = 120.0;
 };
 
 /// One scenario's chain over a sweep of T.
@@ -256,6 +264,7 @@ template <std::floating_point S>
 ///          observer error and stage 1 error O(T) (slope ≥ 0.9), max|dε/dt| slope ≤ 0.75
 ///          (≈ T^½, the kinks stage 1 leaves in f̂_smooth);
 ///  smooth_no_filter, super_twisting: max|σ| slope ≥ 1.8 (≈ 2);
+///  smooth_levant_filter: max|σ| slope ≥ 1.9 (the filter that keeps T²);
 ///  smooth's max|σ| below smooth_no_filter's at every swept T (the cascade still helps).
 template <std::floating_point S>
 [[nodiscard]] std::vector<ClaimCheck> asymptotic_claims(std::span<const ChainSweep<S>> sweeps) {
@@ -291,6 +300,10 @@ template <std::floating_point S>
     add("eq. 14 with the raw f_hat (no filter): |sigma| = O(T^2)",
         "smooth_no_filter: slope of max|sigma|", slope(*raw, ChainQuantity::sigma),
         Relation::greater_equal, 1.8);
+  if (const ChainSweep<S>* lv = find_sweep(sweeps, Scenario::smooth_levant_filter))
+    add("eq. 14 with a Levant differentiator (n = 2) as the filter: order >= 1.9",
+        "smooth_levant_filter: slope of max|sigma|", slope(*lv, ChainQuantity::sigma),
+        Relation::greater_equal, 1.9);
   if (const ChainSweep<S>* st = find_sweep(sweeps, Scenario::super_twisting))
     add("super-twisting (19): |sigma| = O(T^2)", "super_twisting: slope of max|sigma|",
         slope(*st, ChainQuantity::sigma), Relation::greater_equal, 1.8);

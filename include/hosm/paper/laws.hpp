@@ -11,6 +11,7 @@
 #include "hosm/controllers/sum.hpp"
 #include "hosm/controllers/super_twisting.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/differentiators/levant_differentiator.hpp"
 #include "hosm/filters/filter_cascade.hpp"
 #include "hosm/observers/super_twisting_observer.hpp"
 
@@ -96,6 +97,30 @@ template <Signal V>
          ObserverCompensation{SuperTwistingObserver<V>{S(3), S(4)}};
 }
 
+/// −f̂_smooth with the observer of eq. (15) (ρ1 = 3, ρ0 = 4) and, instead of the cascade (16),
+/// Levant's second-order differentiator used as the filter (f̂_smooth = its z_0), with
+/// L = 2 ≥ 2·sup|d³f/dt³| near σ = 0 (f = e^σ − 1 + sin t). Not the paper's: the option of
+/// issue 18, which keeps the asymptotic order ≈ 2 or better where the cascade (16) falls to
+/// ≈ 1.5, with hf_fraction < 0.05 (README, "Accuracy order").
+template <Signal V>
+using LevantFilteredCompensation =
+    DisturbanceCompensation<SuperTwistingObserver<V>, LevantDifferentiator<V, 2>>;
+
+template <Signal V>
+[[nodiscard]] LevantFilteredCompensation<V> levant_filtered_compensation(
+    scalar_of<V> lipschitz = scalar_of<V>(2)) {
+  return {SuperTwistingObserver<V>{scalar_of<V>(3), scalar_of<V>(4)},
+          LevantDifferentiator<V, 2>{lipschitz}};
+}
+
+/// Eq. (14) with levant_filtered_compensation instead of paper_compensation (scenario
+/// `smooth_levant_filter`): u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓dτ − z_0.
+template <Signal V>
+[[nodiscard]] auto eq14_levant_filter_law() {
+  using S = scalar_of<V>;
+  return Linear<V>{S(10)} + SmoothPI<V>{S(0.05), S(5)} + levant_filtered_compensation<V>();
+}
+
 template <Signal V>
 using Eq14Law = decltype(eq14_law<V>());
 template <Signal V>
@@ -115,6 +140,14 @@ template <Signal V>
 [[nodiscard]] SampledController<Eq14NoFilterLaw<V>> eq14_no_filter(
     scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq14_no_filter_law<V>(), T};
+}
+template <Signal V>
+using Eq14LevantFilterLaw = decltype(eq14_levant_filter_law<V>());
+/// Eq. (14) with the Levant-differentiator filter, at sample period T.
+template <Signal V>
+[[nodiscard]] SampledController<Eq14LevantFilterLaw<V>> eq14_levant_filter(
+    scalar_of<V> T = scalar_of<V>(1e-3)) {
+  return {eq14_levant_filter_law<V>(), T};
 }
 template <Signal V>
 [[nodiscard]] SampledController<Eq18Law<V>> eq18(scalar_of<V> T = scalar_of<V>(1e-3)) {

@@ -41,7 +41,8 @@ namespace hosm::paper {
 
 /// The scenarios: the four of the paper's Section VII (paper-spec table), the first-order law
 /// of eq. (4) as the contrast of the accuracy-order sweep (Section III), and eq. (14) without
-/// its filter cascade, the contrast of the asymptotic sweep (hosm/paper/accuracy_chain.hpp).
+/// its filter cascade or with another filter, the contrasts of the asymptotic sweep
+/// (hosm/paper/accuracy_chain.hpp).
 enum class Scenario {
   smooth,                   ///< eq. 14 + observer 15 + filter 16, no actuator (Figs. 1–3)
   smooth_actuator,          ///< eq. 18 (deadband) + observer + filter, actuator 17 (Figs. 4–5)
@@ -49,6 +50,7 @@ enum class Scenario {
   super_twisting_actuator,  ///< eq. 19, actuator 17 (Figs. 8–9)
   first_order,              ///< −10σ − 1.05·sig(σ)^½ (eq. 4 + the linear term), no actuator
   smooth_no_filter,         ///< eq. 14 with the raw f̂ instead of f̂_smooth (no filter 16)
+  smooth_levant_filter,     ///< eq. 14 with a 2nd-order Levant differentiator as the filter
 };
 
 /// What a scenario is: its command-line name, law, actuator, the paper's run length and the
@@ -64,7 +66,7 @@ struct ScenarioInfo {
 };
 
 /// Every scenario, in the order of the enum.
-inline constexpr std::array<ScenarioInfo, 6> scenario_table{{
+inline constexpr std::array<ScenarioInfo, 7> scenario_table{{
     {Scenario::smooth, "smooth", "eq. 14 + observer (15) + filter (16)", "none", "1-3", 10.0,
      true},
     {Scenario::smooth_actuator, "smooth_actuator",
@@ -78,6 +80,9 @@ inline constexpr std::array<ScenarioInfo, 6> scenario_table{{
      10.0, false},
     {Scenario::smooth_no_filter, "smooth_no_filter",
      "eq. 14 with the raw observer estimate f_hat (15), no filter (16)", "none", "", 10.0, true},
+    {Scenario::smooth_levant_filter, "smooth_levant_filter",
+     "eq. 14, observer (15), Levant differentiator n = 2, L = 2 as the filter", "none", "", 10.0,
+     true},
 }};
 
 /// The four scenarios of the paper's Section VII, in the order of its figures.
@@ -271,6 +276,9 @@ template <class Integ = Euler, std::floating_point S = double>
       return detail::record_run<Integ>(id, settings, eq19<S>(T), SecondOrderLag<S>{});
     case Scenario::smooth_no_filter:
       return detail::record_run<Integ>(id, settings, eq14_no_filter<S>(T), IdealActuator<S>{});
+    case Scenario::smooth_levant_filter:
+      return detail::record_run<Integ>(id, settings, eq14_levant_filter<S>(T),
+                                       IdealActuator<S>{});
     case Scenario::first_order:
       break;
   }

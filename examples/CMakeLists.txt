@@ -115,7 +115,8 @@ add_custom_target(paper_run
 #
 #   cmake --build --preset paper --target paper_docs
 # ---------------------------------------------------------------------------
-set(hosm_paper_figures fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig8 fig9 accuracy_order)
+set(hosm_paper_figures fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig8 fig9 accuracy_order
+  accuracy_order_asymptotic)
 list(TRANSFORM hosm_paper_figures PREPEND "${HOSM_PAPER_OUTPUT_DIR}/")
 list(TRANSFORM hosm_paper_figures APPEND ".png")
 add_custom_target(paper_docs

@@ -8,6 +8,7 @@
 // the four periods 2.5e-4, 6.25e-5, 1.5625e-5, 3.9e-6 s; RK4, 2 sub-steps), and built with
 // -O2 (tests/CMakeLists.txt). Measured (30 s): smooth 1.55, smooth_no_filter 2.04,
 // super_twisting 2.00; observer error 0.99, stage 1 1.00, stage 2 1.50, max|d eps/dt| 0.65.
+// The smooth law's bursts are modulated slowly, so its 30 s slope can move by about ±0.1.
 
 #include "hosm/paper/accuracy_chain.hpp"
 
@@ -91,6 +92,23 @@ TEST_CASE("eq. 14 with the raw observer estimate (no filter): asymptotic order a
   CHECK(s >= 1.8);
   CHECK(s <= 2.2);
   check_claims({w});
+}
+
+TEST_CASE("eq. 14 with a Levant differentiator (n = 2) as the filter: order >= 1.9, smooth u",
+          "[paper][accuracy][asymptotic]") {
+  const auto w = sweep(hp::Scenario::smooth_levant_filter);
+  const S s = asymptotic_slope(w, hp::ChainQuantity::sigma);
+  INFO("slope " << s);
+  CHECK(s >= 1.9);
+  check_claims({w});
+  // At the paper's settings (T = 1e-3, Euler, 100 sub-steps, 10 s): as accurate as the
+  // paper's cascade, and u-dot without high-frequency content.
+  const auto m = hp::measure(hp::run_scenario(hp::Scenario::smooth_levant_filter));
+  const auto paper = hp::measure(hp::run_scenario(hp::Scenario::smooth));
+  INFO("max|sigma| " << m.max_abs_sigma << " (paper's cascade " << paper.max_abs_sigma
+                     << "), hf_fraction " << m.hf_fraction);
+  CHECK(m.hf_fraction < 0.05);
+  CHECK(m.max_abs_sigma <= paper.max_abs_sigma);
 }
 
 TEST_CASE("super-twisting (19): asymptotic order about 2", "[paper][accuracy][asymptotic]") {

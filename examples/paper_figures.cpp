@@ -76,7 +76,9 @@ Options parse(int argc, char** argv, bool& help) {
   }
   for (const std::string& name : cl.all("scenario")) {
     const auto s = hp::scenario_from_name(name);
-    if (!s || *s == hp::Scenario::first_order)
+    bool is_paper = false;  // first_order and the accuracy-order variants are not figures
+    for (const hp::Scenario p : hp::paper_scenarios) is_paper = is_paper || (s && p == *s);
+    if (!is_paper)
       throw ex::UsageError{"unknown scenario '" + name +
                            "' (smooth, smooth_actuator, super_twisting, super_twisting_actuator)"};
     bool seen = false;

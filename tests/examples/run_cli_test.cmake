@@ -97,6 +97,7 @@ expect_usage_error("${PAPER_FIGURES}" "--tf" --tf 0.002)
 expect_usage_error("${PAPER_FIGURES}" "--sigma0" --sigma0 inf)
 expect_usage_error("${PAPER_FIGURES}" "smoth" --scenario smooth --scenario smoth)
 expect_usage_error("${PAPER_FIGURES}" "first_order" --scenario first_order)
+expect_usage_error("${PAPER_FIGURES}" "smooth_no_filter" --scenario smooth_no_filter)
 expect_usage_error("${PAPER_FIGURES}" "--integrator" --integrator rk45)
 expect_usage_error("${PAPER_FIGURES}" "unexpected argument" stray)
 

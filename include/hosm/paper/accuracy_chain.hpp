@@ -268,9 +268,9 @@ template <std::floating_point S>
 ///  smooth's max|σ| below smooth_no_filter's at every swept T (the cascade still helps).
 template <std::floating_point S>
 [[nodiscard]] std::vector<ClaimCheck> asymptotic_claims(std::span<const ChainSweep<S>> sweeps) {
-  const PeriodRange& r = asymptotic_ranges[1];
   std::vector<ClaimCheck> claims;
-  const auto slope = [&r](const ChainSweep<S>& w, ChainQuantity q) -> std::optional<double> {
+  const auto slope = [](const ChainSweep<S>& w, ChainQuantity q) -> std::optional<double> {
+    const PeriodRange& r = asymptotic_ranges[1];
     const auto v = w.slope(q, r.T_min, r.T_max);
     if (!v) return std::nullopt;
     return static_cast<double>(*v);

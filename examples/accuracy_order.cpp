@@ -165,6 +165,7 @@ int run(const Options& o) {
 /// The asymptotic sweep: one task per scenario (they share nothing), then the CSV files.
 int run_asymptotic(const Options& o) {
   std::vector<S> periods;
+  periods.reserve(hp::asymptotic_sweep_periods.size());
   for (std::size_t i = 0; i < hp::asymptotic_sweep_periods.size(); ++i)
     if (o.asymptotic_full || i % 2 == 0) periods.push_back(hp::asymptotic_sweep_periods[i]);
   const hp::AsymptoticSettings& a = o.asymptotic_settings;
@@ -174,11 +175,13 @@ int run_asymptotic(const Options& o) {
               ex::to_text(periods.front()).c_str(), ex::to_text(periods.back()).c_str());
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::future<hp::ChainSweep<S>>> tasks;
+  tasks.reserve(hp::asymptotic_scenarios.size());
   for (const hp::Scenario s : hp::asymptotic_scenarios)
     tasks.push_back(std::async(std::launch::async, [s, &periods, &a] {
       return hp::chain_sweep<hosm::RK4, S>(s, std::span<const S>(periods), a);
     }));
   std::vector<hp::ChainSweep<S>> sweeps;
+  sweeps.reserve(tasks.size());
   for (auto& t : tasks) sweeps.push_back(t.get());
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
 

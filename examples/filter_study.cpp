@@ -116,6 +116,7 @@ Row study(std::string name, MakeLaw make, MakeLaw18 make18, const std::vector<S>
   Row r;
   r.name = std::move(name);
   r.periods = periods;
+  r.sigma.reserve(periods.size());
   for (const S T : periods) {
     hp::RunSettings<S> s;
     s.sample_period = T;

@@ -85,6 +85,7 @@ template <class Law>
     smooth.push_back(s.controller.law().template term<2>().smooth_estimate());
   });
   r.sigma.push_back(loop.plant_state());
+  r.eps.reserve(r.sigma.size());
   for (std::size_t k = 0; k + 1 < r.sigma.size(); ++k)
     r.eps.push_back((r.sigma[k + 1] - r.sigma[k]) / T - u[k] - smooth[k]);
   return r;

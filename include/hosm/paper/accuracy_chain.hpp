@@ -221,6 +221,8 @@ struct ChainSweep {
   /// two periods fall in the range.
   [[nodiscard]] std::optional<S> slope(ChainQuantity q, double T_min, double T_max) const {
     std::vector<S> t, v;
+    t.reserve(periods.size());
+    v.reserve(periods.size());
     for (std::size_t i = 0; i < periods.size(); ++i) {
       const double T = static_cast<double>(periods[i]);
       if (T < T_min * (1 - 1e-9) || T > T_max * (1 + 1e-9) || !measures[i][q]) continue;
@@ -239,6 +241,7 @@ template <class Integ = RK4, std::floating_point S = double>
   ChainSweep<S> sweep;
   sweep.scenario = id;
   sweep.periods.assign(periods.begin(), periods.end());
+  sweep.measures.reserve(periods.size());
   for (const S T : periods) {
     RunSettings<S> r;
     r.sample_period = T;

@@ -124,6 +124,12 @@ foreach(hosm_test_source IN LISTS hosm_test_sources)
   hosm_add_test("${hosm_test_source}")
 endforeach()
 
+# The asymptotic accuracy-order claims (issue 18) run ~10^7 loop steps per scenario: built
+# with -O2 even in Debug, so that the test preset stays affordable (a few seconds each).
+if(TARGET test_paper_accuracy_asymptotic)
+  target_compile_options(test_paper_accuracy_asymptotic PRIVATE $<$<CONFIG:Debug>:-O2>)
+endif()
+
 # --- compile-only static_assert tests
 file(GLOB_RECURSE hosm_static_test_sources CONFIGURE_DEPENDS
   RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
@@ -259,7 +265,7 @@ endif()
 # --- fast_math (issue 13): hosm refuses -ffinite-math-only (-ffast-math, -Ofast) with an
 # #error, and keeps its NaN policy under -ffast-math -fno-finite-math-only
 # (tests/fastmath/run_fast_math_test.cmake; compiles tests/fastmath/fast_math_nan_policy.cpp).
-if(NOT MSVC)
+if(NOT MSVC AND NOT CMAKE_CROSSCOMPILING)  # it runs what it builds
   add_test(NAME fast_math
     COMMAND "${CMAKE_COMMAND}"
       "-DCXX=${CMAKE_CXX_COMPILER}"

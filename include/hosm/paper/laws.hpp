@@ -12,8 +12,11 @@
 #include "hosm/controllers/sum.hpp"
 #include "hosm/controllers/super_twisting.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/differentiators/levant_differentiator.hpp"
 #include "hosm/filters/filter_cascade.hpp"
 #include "hosm/observers/super_twisting_observer.hpp"
+
+#include <utility>
 
 namespace hosm::paper {
 
@@ -51,6 +54,75 @@ template <Signal V>
   return Linear<V>{S(10)} + SuperTwisting<V>{S(1.05), S(1.4)};
 }
 
+/// −f̂: eq. (11) with the observer's raw estimate and no low-pass filter, the study variant of
+/// the accuracy-order sweep (scenario `smooth_no_filter`). output: f̂_k = observer.estimate(σ_k),
+/// return −f̂_k; advance: observer.advance(σ_k, u_applied, T). `estimate()` and
+/// `smooth_estimate()` both return f̂_k (there is no f̂_smooth). Models ControlLaw.
+template <DisturbanceObserver Observer>
+class ObserverCompensation {
+ public:
+  using signal_type = typename Observer::signal_type;
+  using scalar_type = scalar_of<signal_type>;
+
+  explicit ObserverCompensation(Observer observer) : observer_(std::move(observer)) {}
+
+  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+    f_hat_ = observer_.estimate(s.sigma);
+    return signal_type(-f_hat_);
+  }
+  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+    observer_.advance(s.sigma, u_applied, s.period);
+  }
+  void reset() {
+    observer_.reset();
+    f_hat_ = zero_signal<signal_type>();
+  }
+
+  /// f̂_k of the last output.
+  [[nodiscard]] const signal_type& estimate() const noexcept { return f_hat_; }
+  /// f̂_k as well: the term applies the raw estimate.
+  [[nodiscard]] const signal_type& smooth_estimate() const noexcept { return f_hat_; }
+  [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
+
+ private:
+  Observer observer_;
+  signal_type f_hat_ = zero_signal<signal_type>();
+};
+
+/// Eq. (14) with the raw observer estimate instead of f̂_smooth (no filter cascade (16)):
+/// u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓dτ − f̂, observer (15) with ρ1 = 3, ρ0 = 4. Not a law
+/// of the paper: the contrast that shows what the cascade costs in accuracy order.
+template <Signal V>
+[[nodiscard]] auto eq14_no_filter_law() {
+  using S = scalar_of<V>;
+  return Linear<V>{S(10)} + SmoothPI<V>{S(0.05), S(5)} +
+         ObserverCompensation{SuperTwistingObserver<V>{S(3), S(4)}};
+}
+
+/// −f̂_smooth with the observer of eq. (15) (ρ1 = 3, ρ0 = 4) and, instead of the cascade (16),
+/// Levant's second-order differentiator used as the filter (f̂_smooth = its z_0), with
+/// L = 2 ≥ 2·sup|d³f/dt³| near σ = 0 (f = e^σ − 1 + sin t). Not the paper's: the option of
+/// issue 18, which keeps the asymptotic order ≈ 2 or better where the cascade (16) falls to
+/// ≈ 1.5, with hf_fraction < 0.05 (README, "Accuracy order").
+template <Signal V>
+using LevantFilteredCompensation =
+    DisturbanceCompensation<SuperTwistingObserver<V>, LevantDifferentiator<V, 2>>;
+
+template <Signal V>
+[[nodiscard]] LevantFilteredCompensation<V> levant_filtered_compensation(
+    scalar_of<V> lipschitz = scalar_of<V>(2)) {
+  return {SuperTwistingObserver<V>{scalar_of<V>(3), scalar_of<V>(4)},
+          LevantDifferentiator<V, 2>{lipschitz}};
+}
+
+/// Eq. (14) with levant_filtered_compensation instead of paper_compensation (scenario
+/// `smooth_levant_filter`): u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓dτ − z_0.
+template <Signal V>
+[[nodiscard]] auto eq14_levant_filter_law() {
+  using S = scalar_of<V>;
+  return Linear<V>{S(10)} + SmoothPI<V>{S(0.05), S(5)} + levant_filtered_compensation<V>();
+}
+
 /// The law type of eq. (14).
 template <Signal V>
 using Eq14Law = decltype(eq14_law<V>());
@@ -65,6 +137,24 @@ using Eq19Law = decltype(eq19_law<V>());
 template <Signal V>
 [[nodiscard]] SampledController<Eq14Law<V>> eq14(scalar_of<V> T = scalar_of<V>(1e-3)) {
   return {eq14_law<V>(), T};
+}
+/// The law type of eq. (14) without the filter cascade.
+template <Signal V>
+using Eq14NoFilterLaw = decltype(eq14_no_filter_law<V>());
+/// Eq. (14) without the filter cascade, at sample period T.
+template <Signal V>
+[[nodiscard]] SampledController<Eq14NoFilterLaw<V>> eq14_no_filter(
+    scalar_of<V> T = scalar_of<V>(1e-3)) {
+  return {eq14_no_filter_law<V>(), T};
+}
+/// The law type of eq. (14) with the Levant-differentiator filter.
+template <Signal V>
+using Eq14LevantFilterLaw = decltype(eq14_levant_filter_law<V>());
+/// Eq. (14) with the Levant-differentiator filter, at sample period T.
+template <Signal V>
+[[nodiscard]] SampledController<Eq14LevantFilterLaw<V>> eq14_levant_filter(
+    scalar_of<V> T = scalar_of<V>(1e-3)) {
+  return {eq14_levant_filter_law<V>(), T};
 }
 /// The eq. (18) controller at sample period T (throws std::invalid_argument on a bad T).
 template <Signal V>

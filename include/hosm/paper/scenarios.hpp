@@ -39,14 +39,18 @@
 
 namespace hosm::paper {
 
-/// The scenarios: the four of the paper's Section VII (`docs/equations.md#scenarios`) and the first-order
-/// law of eq. (4) as the contrast of the accuracy-order sweep (Section III).
+/// The scenarios: the four of the paper's Section VII (`docs/equations.md#scenarios`), the first-order law
+/// of eq. (4) as the contrast of the accuracy-order sweep (Section III), and eq. (14) without
+/// its filter cascade or with another filter, the contrasts of the asymptotic sweep
+/// (hosm/paper/accuracy_chain.hpp).
 enum class Scenario {
   smooth,                   ///< eq. 14 + observer 15 + filter 16, no actuator (Figs. 1–3)
   smooth_actuator,          ///< eq. 18 (deadband) + observer + filter, actuator 17 (Figs. 4–5)
   super_twisting,           ///< eq. 19, no actuator (Figs. 6–7)
   super_twisting_actuator,  ///< eq. 19, actuator 17 (Figs. 8–9)
   first_order,              ///< −10σ − 1.05·sig(σ)^½ (eq. 4 + the linear term), no actuator
+  smooth_no_filter,         ///< eq. 14 with the raw f̂ instead of f̂_smooth (no filter 16)
+  smooth_levant_filter,     ///< eq. 14 with a 2nd-order Levant differentiator as the filter
 };
 
 /// What a scenario is: its command-line name, law, actuator, the paper's run length and the
@@ -63,7 +67,7 @@ struct ScenarioInfo {
 };
 
 /// Every scenario, in the order of the enum.
-inline constexpr std::array<ScenarioInfo, 5> scenario_table{{
+inline constexpr std::array<ScenarioInfo, 7> scenario_table{{
     {Scenario::smooth, "smooth", "eq. 14 + observer (15) + filter (16)", "none", "1-3", 10.0,
      true},
     {Scenario::smooth_actuator, "smooth_actuator",
@@ -75,6 +79,11 @@ inline constexpr std::array<ScenarioInfo, 5> scenario_table{{
      "eq. 17, 1/(0.001 s + 1)^2", "8-9", 20.0, false},
     {Scenario::first_order, "first_order", "-10 sigma - 1.05 sig(sigma)^1/2 (eq. 4)", "none", "",
      10.0, false},
+    {Scenario::smooth_no_filter, "smooth_no_filter",
+     "eq. 14 with the raw observer estimate f_hat (15), no filter (16)", "none", "", 10.0, true},
+    {Scenario::smooth_levant_filter, "smooth_levant_filter",
+     "eq. 14, observer (15), Levant differentiator n = 2, L = 2 as the filter", "none", "", 10.0,
+     true},
 }};
 
 /// The four scenarios of the paper's Section VII, in the order of its figures.
@@ -275,6 +284,11 @@ template <class Integ = Euler, std::floating_point S = double>
       return detail::record_run<Integ>(id, settings, eq19<S>(T), IdealActuator<S>{});
     case Scenario::super_twisting_actuator:
       return detail::record_run<Integ>(id, settings, eq19<S>(T), SecondOrderLag<S>{});
+    case Scenario::smooth_no_filter:
+      return detail::record_run<Integ>(id, settings, eq14_no_filter<S>(T), IdealActuator<S>{});
+    case Scenario::smooth_levant_filter:
+      return detail::record_run<Integ>(id, settings, eq14_levant_filter<S>(T),
+                                       IdealActuator<S>{});
     case Scenario::first_order:
       break;
   }
@@ -461,8 +475,14 @@ template <std::floating_point S>
   return claims;
 }
 
-/// The accuracy-order claims (Sections III, IV, VII): slope ≥ 1.8 for the second-order laws
-/// (smooth, super_twisting: |σ| = O(T²)), ≤ 1.3 for the first-order law (eq. 4).
+/// The accuracy-order claims over the paper's sweep (T = 4·10⁻³ … 2.5·10⁻⁴ s, Sections III,
+/// IV, VII):
+///  smooth: slope in [2.5, 3.5]. The paper states O(T²); over this range the measure is
+///          pre-asymptotic (≈ 3: the sampled PI's own limit cycle and the response to the
+///          filter's ripple, both faster than T²); below 2.5·10⁻⁴ s the order is ≈ 1.5 with
+///          the filter cascade and ≈ 2 without it (asymptotic_claims, accuracy_chain.hpp);
+///  super_twisting: slope ≥ 1.8 (|σ| ~ T²);
+///  first_order: slope ≤ 1.3 (band set by L/ρ, not by T).
 template <std::floating_point S>
 [[nodiscard]] std::vector<ClaimCheck> accuracy_claims(std::span<const AccuracySweep<S>> sweeps) {
   std::vector<ClaimCheck> claims;
@@ -470,9 +490,12 @@ template <std::floating_point S>
     const double slope = static_cast<double>(s.slope);
     switch (s.scenario) {
       case Scenario::smooth:
-        claims.push_back({"Sec. VII", "smooth law (14): accuracy O(T^2)",
+        claims.push_back({"Sec. VII", "smooth law (14), paper's range: slope ~3 (pre-asymptotic)",
                           "smooth: slope of log max|sigma| vs log T", slope,
-                          Relation::greater_equal, 1.8});
+                          Relation::greater_equal, 2.5});
+        claims.push_back({"Sec. VII", "smooth law (14), paper's range: slope ~3 (pre-asymptotic)",
+                          "smooth: slope of log max|sigma| vs log T", slope,
+                          Relation::less_equal, 3.5});
         break;
       case Scenario::super_twisting:
         claims.push_back({"Sec. IV", "super-twisting (6): accuracy ~T^2",

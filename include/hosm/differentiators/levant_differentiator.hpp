@@ -43,6 +43,7 @@
 /// Levant 2003 gave 1.1, 1.5, 2, 3, 5, 8 for the recursive form, n ≤ 5.)
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -179,10 +180,14 @@ class LevantDifferentiator {
     }
     next[idx(N)] = V(z_[idx(N)] - (T * gains_[idx(N)]) * sign(e));
     z_ = next;
+    for_each_channel<V>([&](int i) { monitor_.record(std::abs(channel(e, i)), i); });
   }
 
   /// Every estimate back to 0.
-  void reset() noexcept { z_.fill(zero_signal<V>()); }
+  void reset() noexcept {
+    z_.fill(zero_signal<V>());
+    monitor_.reset();
+  }
   /// z_0 = f0 and the derivative estimates 0: starts without the large initial error.
   void initialize(const V& f0) noexcept {
     reset();
@@ -196,6 +201,17 @@ class LevantDifferentiator {
   [[nodiscard]] scalar_type lambda(int i) const noexcept { return lambdas_[idx(i)]; }
   /// k_i = λ_{N−i}·L^{(i+1)/(N+1)}, the gain of the correction of ż_i. Precondition: 0 ≤ i ≤ N.
   [[nodiscard]] scalar_type gain(int i) const noexcept { return gains_[idx(i)]; }
+
+  /// Convergence monitor (core/convergence.hpp): the measure is the innovation |z0_k − f_k|
+  /// at each advance (z0 is the one-step prediction of f); converged when it stayed within
+  /// `rule.tolerance` for `rule.hold_samples` samples (hosm::design::differentiator gives the
+  /// tolerance μ0·L·T^{N+1}). Without a rule, converged() is false.
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
 
   [[nodiscard]] static lambda_array standard_lambdas() noexcept {
     const auto table = levant_lambdas<N>();
@@ -212,6 +228,7 @@ class LevantDifferentiator {
   lambda_array gains_{};
   lambda_array exponents_{};
   state_array z_{};
+  ConvergenceMonitor<V> monitor_{};
 };
 
 }  // namespace hosm

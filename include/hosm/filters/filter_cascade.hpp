@@ -3,6 +3,7 @@
 /// Two filters in series, and the paper's cascade of eq. (16): f̂_smooth = z1.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"
 #include "hosm/filters/super_twisting_filter.hpp"
 
@@ -56,6 +57,20 @@ class FilterCascade {
 
   [[nodiscard]] const First& first() const noexcept { return first_; }
   [[nodiscard]] const Second& second() const noexcept { return second_; }
+  [[nodiscard]] First& first() noexcept { return first_; }
+  [[nodiscard]] Second& second() noexcept { return second_; }
+
+  /// Both stages' convergence monitors in one (core/convergence.hpp): converged when each
+  /// stage has; otherwise the telemetry of the first stage that has not. Stages without a
+  /// `convergence()` are not monitored.
+  [[nodiscard]] auto convergence() const noexcept
+    requires(requires(const First& a, const Second& b) {
+      a.convergence();
+      b.convergence();
+    })
+  {
+    return worse_of(first_.convergence(), second_.convergence());
+  }
 
  private:
   First first_;

@@ -4,6 +4,7 @@
 /// sliding manifold J (the paper's ref. [18]).
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -69,9 +70,12 @@ class NonlinearManifoldFilter {
     L q_next = q + L(T) * sig_two_thirds(d);
     apply_clamp(clamp_, q_next);
     store_channels(q_, i, q_next);
+    using std::abs;
+    monitor_.record(abs(manifold), i);
   }
 
   void reset() noexcept {
+    monitor_.reset();
     z1_ = zero_signal<V>();
     z2_ = zero_signal<V>();
     q_ = zero_signal<V>();
@@ -86,6 +90,19 @@ class NonlinearManifoldFilter {
   [[nodiscard]] const V& manifold() const noexcept { return manifold_; }
   /// q = ∫sig(z3 − z1)^⅔dτ.
   [[nodiscard]] const V& integral() const noexcept { return q_; }
+  [[nodiscard]] scalar_type manifold_gain() const noexcept { return c_; }
+  [[nodiscard]] scalar_type k1() const noexcept { return k1_; }
+  [[nodiscard]] scalar_type k2() const noexcept { return k2_; }
+
+  /// Convergence monitor (core/convergence.hpp): the measure is the manifold |J_k| at each
+  /// advance; converged when it stayed within `rule.tolerance` for `rule.hold_samples`
+  /// samples (hosm::design::filter_cascade gives the tolerance).
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
 
  private:
   scalar_type c_;
@@ -96,6 +113,7 @@ class NonlinearManifoldFilter {
   V z2_ = zero_signal<V>();
   V q_ = zero_signal<V>();
   V manifold_ = zero_signal<V>();
+  ConvergenceMonitor<V> monitor_{};
 };
 
 template <std::floating_point S>

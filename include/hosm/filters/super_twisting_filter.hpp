@@ -3,6 +3,7 @@
 /// Stage 1 of the paper's low-pass filter cascade, eq. (16): a super-twisting filter.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -55,9 +56,12 @@ class SuperTwistingFilter {
     L w_next = w + L(T) * sign(e);
     apply_clamp(clamp_, w_next);
     store_channels(w_, i, w_next);
+    using std::abs;
+    monitor_.record(abs(e), i);
   }
 
   void reset() noexcept {
+    monitor_.reset();
     z3_ = zero_signal<V>();
     w_ = zero_signal<V>();
   }
@@ -66,6 +70,19 @@ class SuperTwistingFilter {
   [[nodiscard]] const V& z3() const noexcept { return z3_; }
   /// w = ∫sign(x − z3)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
+  [[nodiscard]] scalar_type lambda1() const noexcept { return lambda1_; }
+  [[nodiscard]] scalar_type lambda0() const noexcept { return lambda0_; }
+
+  /// Convergence monitor (core/convergence.hpp): the measure is the stage error |x_k − z3_k|
+  /// at each advance; converged when it stayed within `rule.tolerance` for
+  /// `rule.hold_samples` samples (hosm::design::filter_cascade gives the tolerance). It does
+  /// not when λ0 is below sup|ẍ| (the input's second derivative): z3 then cannot follow x.
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
 
  private:
   scalar_type lambda1_;
@@ -73,6 +90,7 @@ class SuperTwistingFilter {
   Clamp clamp_;
   V z3_ = zero_signal<V>();
   V w_ = zero_signal<V>();
+  ConvergenceMonitor<V> monitor_{};
 };
 
 template <std::floating_point S>

@@ -3,6 +3,7 @@
 /// The super-twisting disturbance observer of eqs. (12) and (15).
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -72,9 +73,12 @@ class SuperTwistingObserver {
     L w = load_channels<L>(w_, i) + L(T) * sign(load_channels<L>(error_, i));
     apply_clamp(clamp_, w);
     store_channels(w_, i, w);
+    using std::abs;
+    monitor_.record(abs(load_channels<L>(error_, i)), i);
   }
 
   void reset() noexcept {
+    monitor_.reset();
     sigma_hat_ = zero_signal<V>();
     w_ = zero_signal<V>();
     error_ = zero_signal<V>();
@@ -92,6 +96,17 @@ class SuperTwistingObserver {
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
+  /// Convergence monitor (core/convergence.hpp): the measure is the output error
+  /// |σ_k − σ̂_k| of each sample the observer advanced with; it has converged when that stayed
+  /// within `rule.tolerance` for `rule.hold_samples` samples (hosm::design::observer gives
+  /// the tolerance for the stated bounds). Without a rule, converged() is false.
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
+
  private:
   scalar_type rho1_;
   scalar_type rho0_;
@@ -100,6 +115,7 @@ class SuperTwistingObserver {
   V w_ = zero_signal<V>();
   V error_ = zero_signal<V>();
   V f_hat_ = zero_signal<V>();
+  ConvergenceMonitor<V> monitor_{};
 };
 
 template <std::floating_point S>

@@ -1,0 +1,263 @@
+#pragma once
+/// @file
+/// Gains of the paper's observer (eqs. 12, 15) and filter cascade (eq. 16), and of Levant's
+/// differentiator, from stated bounds; each with the conditions it satisfies and the band its
+/// convergence monitor uses.
+///
+/// The super-twisting conditions used throughout are Levant's (A. Levant, "Robust exact
+/// differentiation via sliding mode technique", Automatica 34(3):379–384, 1998): the error
+/// dynamics ė = −λ·sig(e)^½ + ξ, dξ/dt = −α·sign(e) + p(t) with |p| ≤ C converge to
+/// e = ξ = 0 in finite time if
+///     α > C   and   λ² ≥ 4·C·(α + C)/(α − C).
+/// hosm chooses α = 2·C and λ = 1.1·√(4·C·(α + C)/(α − C)) = 1.1·√(12·C), i.e. 100 % margin
+/// on α and 21 % on λ². (Levant's own simulation choice α = 1.1·C, λ = 1.5·√C does not meet
+/// the sufficient condition on λ; the paper's observer ρ1 = 3, ρ0 = 4 meets it for C ≤ 1.)
+
+#include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
+#include "hosm/core/signal.hpp"
+#include "hosm/design/bounds.hpp"
+#include "hosm/design/calibration.hpp"
+#include "hosm/differentiators/levant_differentiator.hpp"
+#include "hosm/filters/filter_cascade.hpp"
+#include "hosm/filters/nonlinear_manifold_filter.hpp"
+#include "hosm/filters/super_twisting_filter.hpp"
+#include "hosm/observers/super_twisting_observer.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace hosm::design {
+
+inline constexpr const char* levant_1998 =
+    "Levant 1998, Robust exact differentiation via sliding mode technique, Automatica 34(3)";
+inline constexpr const char* levant_2003 =
+    "Levant 2003, Higher-order sliding modes, differentiation and output-feedback control, "
+    "Int. J. Control 76(9-10)";
+inline constexpr const char* levant_2018 =
+    "Levant 2018, Sliding-mode-based differentiation and filtering, IEEE Trans. Automatic "
+    "Control";
+inline constexpr const char* shtessel_2003_eq12 =
+    "Shtessel, Shkolnikov & Brown 2003, eqs. 12-13: f_hat reaches f in finite time for |df/dt| "
+    "bounded below rho0";
+inline constexpr const char* shtessel_2003_eq16 =
+    "Shtessel, Shkolnikov & Brown 2003, eq. 16: each stage is a finite-time super-twisting "
+    "filter; it tracks its input while the input's second derivative stays below its "
+    "integral gain";
+
+/// Gain factor on the integral gains over their bound C (α = 2·C).
+inline constexpr double integral_gain_factor = 2.0;
+/// Factor on the proportional gains over Levant's sufficient value.
+inline constexpr double proportional_gain_factor = 1.1;
+
+namespace detail {
+/// Levant's sufficient λ² for a given α and perturbation bound C (see the file comment).
+[[nodiscard]] inline double levant_lambda_squared(double alpha, double C) noexcept {
+  return 4.0 * C * (alpha + C) / (alpha - C);
+}
+/// Samples in the monitors' hold window: 50 ms of samples, at least 10.
+[[nodiscard]] inline std::int64_t hold_samples(double T) noexcept {
+  const double n = std::ceil(0.05 / T);
+  return n < 10.0 ? 10 : static_cast<std::int64_t>(n);
+}
+/// Throws (or aborts) on a bad status; returns the value otherwise.
+template <class D>
+[[nodiscard]] D enforced(Result<D> r) {
+  enforce(r.error());
+  return std::move(r).value();
+}
+}  // namespace detail
+
+/// The observer of eq. (12) (eq. 15 is its instance ρ1 = 3, ρ0 = 4):
+///   f̂ = ρ1·sig(σ − σ̂)^½ + ρ0·∫sign(σ − σ̂)dτ,  dσ̂/dt = f̂ + u.
+/// Its error e = σ − σ̂ is Levant's first-order differentiator error with the perturbation
+/// d/dt of what it estimates, bounded by C = L1/b_min (Bounds::observed_L1), so
+/// ρ0 = 2·C and ρ1 = 1.1·√(12·C). The monitor band is |e| ≤ observer_error·C·T².
+struct ObserverDesign {
+  double rho1 = 0.0;
+  double rho0 = 0.0;
+  double C = 0.0;  ///< the perturbation bound designed for, L1/b_min
+  std::array<Condition, 2> conditions{};
+  /// The expected band of |σ − σ̂| after convergence (the monitor's tolerance).
+  Band error_band{};
+  ConvergenceRule<double> rule{};
+
+  /// The observer with these gains and its convergence rule.
+  template <Signal V>
+  [[nodiscard]] SuperTwistingObserver<V> make() const {
+    using S = scalar_of<V>;
+    SuperTwistingObserver<V> o{static_cast<S>(rho1), static_cast<S>(rho0)};
+    o.set_convergence_rule({static_cast<S>(rule.tolerance), rule.hold_samples});
+    return o;
+  }
+};
+
+[[nodiscard]] inline Result<ObserverDesign> try_observer(const Bounds& b) {
+  if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
+  ObserverDesign d;
+  d.C = b.observed_L1();
+  d.rho0 = integral_gain_factor * d.C;
+  d.rho1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.rho0, d.C));
+  d.conditions[0] = {"rho0", "rho0 > L1/b_min", shtessel_2003_eq12, d.rho0, d.C, true};
+  d.conditions[1] = {"rho1",
+                     "rho1^2 >= 4*C*(rho0 + C)/(rho0 - C), C = L1/b_min",
+                     levant_1998,
+                     d.rho1 * d.rho1,
+                     detail::levant_lambda_squared(d.rho0, d.C),
+                     false};
+  d.error_band = {calibration::observer_error, d.C, 2.0, b.T, calibration::calibration_sweep};
+  d.rule = {d.error_band.value(), detail::hold_samples(b.T)};
+  return d;
+}
+/// The same, throwing std::invalid_argument naming the bad bound.
+[[nodiscard]] inline ObserverDesign observer(const Bounds& b) {
+  return detail::enforced(try_observer(b));
+}
+
+/// The filter cascade of eq. (16): stage 1, a super-twisting filter
+///   dz3/dt = λ1·sig(f̂ − z3)^½ + λ0·∫sign(f̂ − z3)dτ,
+/// whose error has the perturbation d²f̂/dt², bounded by C2 = L2/b_min once the observer has
+/// converged (f̂ = f/b), so λ0 = 2·C2, λ1 = 1.1·√(12·C2); stage 2, the manifold filter
+///   J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ,  dz1/dt = z2 + k1·sig(J)^½,  dz2/dt = k2·sign(J),
+/// a super-twisting on J whose perturbation is d²z3/dt² + (2/3)·c²·sig(z3 − z1)^⅓ on J = 0,
+/// bounded by C_J = C2 + (2/3)·c² while |z3 − z1| ≤ 1, so k2 = 2·C_J, k1 = 1.1·√(12·C_J).
+/// c = 0.2 (the paper's; any c > 0 makes z1 reach z3 on J = 0, in 3·|z3 − z1|^⅓/c).
+/// On the DC motor of the "real plants" issue the paper's λ0 = 2 was below C2 ≈ 3.6: this
+/// design gives λ0 = 7.2 there. Monitor bands: |f̂ − z3| ≤ filter_stage_error·(C + C2)·T and
+/// |J| ≤ filter_manifold·(C + C2)·T, C = L1/b_min.
+struct FilterDesign {
+  double lambda1 = 0.0;
+  double lambda0 = 0.0;
+  double manifold_gain = 0.2;
+  double k1 = 0.0;
+  double k2 = 0.0;
+  double C2 = 0.0;  ///< L2/b_min
+  double CJ = 0.0;  ///< C2 + (2/3)·c²
+  std::array<Condition, 5> conditions{};
+  Band stage_error_band{};
+  Band manifold_band{};
+  ConvergenceRule<double> stage_rule{};
+  ConvergenceRule<double> manifold_rule{};
+
+  template <Signal V>
+  using cascade_type = FilterCascade<SuperTwistingFilter<V>, NonlinearManifoldFilter<V>>;
+
+  /// The cascade with these gains and both stages' convergence rules.
+  template <Signal V>
+  [[nodiscard]] cascade_type<V> make() const {
+    using S = scalar_of<V>;
+    SuperTwistingFilter<V> first{static_cast<S>(lambda1), static_cast<S>(lambda0)};
+    first.set_convergence_rule({static_cast<S>(stage_rule.tolerance), stage_rule.hold_samples});
+    NonlinearManifoldFilter<V> second{static_cast<S>(manifold_gain), static_cast<S>(k1),
+                                      static_cast<S>(k2)};
+    second.set_convergence_rule(
+        {static_cast<S>(manifold_rule.tolerance), manifold_rule.hold_samples});
+    return {first, second};
+  }
+};
+
+[[nodiscard]] inline Result<FilterDesign> try_filter_cascade(const Bounds& b) {
+  if (const ConfigStatus s = check(b, {.L1 = true, .L2 = true}); !s.ok()) return s;
+  FilterDesign d;
+  d.C2 = b.observed_L2();
+  d.lambda0 = integral_gain_factor * d.C2;
+  d.lambda1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.lambda0, d.C2));
+  d.CJ = d.C2 + (2.0 / 3.0) * d.manifold_gain * d.manifold_gain;
+  d.k2 = integral_gain_factor * d.CJ;
+  d.k1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.k2, d.CJ));
+  d.conditions[0] = {"lambda0", "lambda0 > L2/b_min (sup of f_hat'')", shtessel_2003_eq16,
+                     d.lambda0, d.C2, true};
+  d.conditions[1] = {"lambda1", "lambda1^2 >= 4*C2*(lambda0 + C2)/(lambda0 - C2)", levant_1998,
+                     d.lambda1 * d.lambda1, detail::levant_lambda_squared(d.lambda0, d.C2),
+                     false};
+  d.conditions[2] = {"manifold_gain", "c > 0 (z1 reaches z3 on J = 0)", shtessel_2003_eq16,
+                     d.manifold_gain, 0.0, true};
+  d.conditions[3] = {"k2", "k2 > CJ = L2/b_min + (2/3)*c^2", levant_1998, d.k2, d.CJ, true};
+  d.conditions[4] = {"k1", "k1^2 >= 4*CJ*(k2 + CJ)/(k2 - CJ)", levant_1998, d.k1 * d.k1,
+                     detail::levant_lambda_squared(d.k2, d.CJ), false};
+  const double L = b.observed_L1() + d.C2;
+  d.stage_error_band = {calibration::filter_stage_error, L, 1.0, b.T,
+                        calibration::calibration_sweep};
+  d.manifold_band = {calibration::filter_manifold, L, 1.0, b.T, calibration::calibration_sweep};
+  d.stage_rule = {d.stage_error_band.value(), detail::hold_samples(b.T)};
+  d.manifold_rule = {d.manifold_band.value(), detail::hold_samples(b.T)};
+  return d;
+}
+[[nodiscard]] inline FilterDesign filter_cascade(const Bounds& b) {
+  return detail::enforced(try_filter_cascade(b));
+}
+
+/// Levant's differentiator of order n (1 … 7) for a signal with |f^{(n+1)}| ≤ L: the gains
+/// k_i = λ_{n−i}·L^{(i+1)/(n+1)} of the non-recursive form (Levant 2003: the L-scaling keeps
+/// the standard λ valid for every L), λ from levant_lambdas<n>() (Levant 2018).
+/// With T > 0 it also gives the monitor's band on the innovation |z0 − f|:
+/// differentiator_innovation·L·T^{n+1} (the sampled differentiator's accuracy order on z0,
+/// Levant 2003 / Livne & Levant 2014).
+struct DifferentiatorDesign {
+  int n = 0;
+  double L = 0.0;
+  double T = 0.0;
+  std::array<double, 8> lambdas{};  ///< λ_0 … λ_n
+  std::array<double, 8> gains{};    ///< k_0 … k_n
+  std::array<Condition, 1> conditions{};
+  Band innovation_band{};
+  ConvergenceRule<double> rule{};
+
+  /// The differentiator of order N = n with these gains and the rule.
+  template <Signal V, int N, class Sampling = HomogeneousDiscrete>
+  [[nodiscard]] LevantDifferentiator<V, N, Sampling> make() const {
+    using S = scalar_of<V>;
+    LevantDifferentiator<V, N, Sampling> d{static_cast<S>(L)};
+    if (rule.enabled()) d.set_convergence_rule({static_cast<S>(rule.tolerance), rule.hold_samples});
+    return d;
+  }
+};
+
+[[nodiscard]] inline Result<DifferentiatorDesign> try_differentiator(
+    int n, double L, double T = std::numeric_limits<double>::quiet_NaN()) {
+  constexpr const char* who = "design::differentiator";
+  if (const ConfigStatus s = config::first_error(
+          config::require(n >= 1 && n <= 7, who, "n", n, "an integer from 1 to 7"),
+          config::positive(who, "L", L),
+          config::require(std::isnan(T) || (std::isfinite(T) && T > 0.0), who, "T", T,
+                          "finite and > 0 (or NaN: no monitor band)"));
+      !s.ok())
+    return s;
+  DifferentiatorDesign d;
+  d.n = n;
+  d.L = L;
+  d.T = T;
+  const auto fill = [&](const auto& table) {
+    for (int i = 0; i <= n; ++i) d.lambdas[static_cast<std::size_t>(i)] = table[static_cast<std::size_t>(i)];
+  };
+  switch (n) {
+    case 1: fill(levant_lambdas<1>()); break;
+    case 2: fill(levant_lambdas<2>()); break;
+    case 3: fill(levant_lambdas<3>()); break;
+    case 4: fill(levant_lambdas<4>()); break;
+    case 5: fill(levant_lambdas<5>()); break;
+    case 6: fill(levant_lambdas<6>()); break;
+    default: fill(levant_lambdas<7>()); break;
+  }
+  for (int i = 0; i <= n; ++i)
+    d.gains[static_cast<std::size_t>(i)] =
+        d.lambdas[static_cast<std::size_t>(n - i)] *
+        std::pow(L, static_cast<double>(i + 1) / static_cast<double>(n + 1));
+  d.conditions[0] = {"L", "L >= sup|f^(n+1)| (stated by the user; the lambdas are then valid)",
+                     levant_2003, L, L, false};
+  if (!std::isnan(T)) {
+    d.innovation_band = {calibration::differentiator_innovation, L, static_cast<double>(n + 1),
+                         T, calibration::calibration_sweep};
+    d.rule = {d.innovation_band.value(), detail::hold_samples(T)};
+  }
+  return d;
+}
+[[nodiscard]] inline DifferentiatorDesign differentiator(
+    int n, double L, double T = std::numeric_limits<double>::quiet_NaN()) {
+  return detail::enforced(try_differentiator(n, L, T));
+}
+
+}  // namespace hosm::design

@@ -14,7 +14,7 @@
 //     "designed controllers stay within their predicted band"
 //
 // Calibration sweep ([.calibration], hidden): seed 20261216, HOSM_PROPERTY_CASES cases
-// (default 200); prints the quantiles of every ratio measured/(L·T^r) that calibration.hpp
+// (default 300, the count calibration.hpp was measured on); prints the quantiles of every ratio measured/(L·T^r) that calibration.hpp
 // turns into a constant (the constant is the largest ratio, rounded up). Twisting runs 40 s
 // (it has no linear term and its reaching phase takes up to ~30 s on this family).
 #include "support/plant_family.hpp"
@@ -50,6 +50,7 @@ std::uint32_t property_seed() {
 
 struct Quantiles {
   const char* name;
+  double constant;  // the calibration.hpp constant for this ratio
   std::vector<double> values;
 
   void print() {
@@ -58,8 +59,12 @@ struct Quantiles {
       const auto i = static_cast<std::size_t>(p * static_cast<double>(values.size()));
       return values[std::min(values.size() - 1, i)];
     };
-    std::printf("%-28s n=%zu  median %.3g  p90 %.3g  p99 %.3g  p99.9 %.3g  max %.3g\n", name,
-                values.size(), at(0.5), at(0.9), at(0.99), at(0.999), values.back());
+    const auto within = std::count_if(values.begin(), values.end(),
+                                      [this](double v) { return v <= constant; });
+    std::printf("%-34s n=%zu  median %.3g  p90 %.3g  p99 %.3g  p99.9 %.3g  max %.3g  "
+                "constant %.3g covers %.2f %%\n",
+                name, values.size(), at(0.5), at(0.9), at(0.99), at(0.999), values.back(),
+                constant, 100.0 * static_cast<double>(within) / static_cast<double>(values.size()));
   }
 };
 
@@ -140,16 +145,16 @@ TEST_CASE("designed controllers stay within their predicted band") {
 
 TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
   constexpr std::uint32_t seed = 20261216;
-  const std::int64_t n = property_case_count(200);
-  Quantiles smooth{"smooth |sigma|/((L1+L2)/b T^2)", {}};
-  Quantiles st{"super-twisting |sigma|/(L1/b T^2)", {}};
-  Quantiles tw{"twisting |sigma|/(L1/b T^2)", {}};
-  Quantiles obs{"observer |e|/(L1/b T^2)", {}};
-  Quantiles stage{"stage 1 |x-z3|/((L1+L2)/b T)", {}};
-  Quantiles manifold{"stage 2 |J|/((L1+L2)/b T)", {}};
-  Quantiles d1{"differentiator n=1 |z0-f|/(L T^2)", {}};
-  Quantiles d2{"differentiator n=2 |z0-f|/(L T^3)", {}};
-  Quantiles d3{"differentiator n=3 |z0-f|/(L T^4)", {}};
+  const std::int64_t n = property_case_count(300);
+  Quantiles smooth{"smooth |sigma|/((L1+L2)/b T^2)", calibration::smooth_sigma, {}};
+  Quantiles st{"super-twisting |sigma|/(L1/b T^2)", calibration::super_twisting_sigma, {}};
+  Quantiles tw{"twisting |sigma|/(L1/b T^2)", calibration::twisting_sigma, {}};
+  Quantiles obs{"observer |e|/(L1/b T^2)", calibration::observer_error, {}};
+  Quantiles stage{"stage 1 |x-z3|/((L1+L2)/b T)", calibration::filter_stage_error, {}};
+  Quantiles manifold{"stage 2 |J|/((L1+L2)/b T)", calibration::filter_manifold, {}};
+  Quantiles d1{"differentiator n=1 |z0-f|/(L T^2)", calibration::differentiator_innovation[1], {}};
+  Quantiles d2{"differentiator n=2 |z0-f|/(L T^3)", calibration::differentiator_innovation[2], {}};
+  Quantiles d3{"differentiator n=3 |z0-f|/(L T^4)", calibration::differentiator_innovation[3], {}};
   std::int64_t converged = 0;
   for (std::int64_t i = 0; i < n; ++i) {
     const FamilyCase c = draw_family_case(seed, i);

@@ -194,8 +194,8 @@ struct FilterDesign {
 /// k_i = λ_{n−i}·L^{(i+1)/(n+1)} of the non-recursive form (Levant 2003: the L-scaling keeps
 /// the standard λ valid for every L), λ from levant_lambdas<n>() (Levant 2018).
 /// With T > 0 it also gives the monitor's band on the innovation |z0 − f|:
-/// differentiator_innovation·L·T^{n+1} (the sampled differentiator's accuracy order on z0,
-/// Levant 2003 / Livne & Levant 2014).
+/// differentiator_innovation[n]·L·T^{n+1} (the sampled differentiator's accuracy order on z0,
+/// Levant 2003 / Livne & Levant 2014), for the orders calibrated (n ≤ 3); otherwise no band.
 struct DifferentiatorDesign {
   int n = 0;
   double L = 0.0;
@@ -248,9 +248,9 @@ struct DifferentiatorDesign {
         std::pow(L, static_cast<double>(i + 1) / static_cast<double>(n + 1));
   d.conditions[0] = {"L", "L >= sup|f^(n+1)| (stated by the user; the lambdas are then valid)",
                      levant_2003, L, L, false};
-  if (!std::isnan(T)) {
-    d.innovation_band = {calibration::differentiator_innovation, L, static_cast<double>(n + 1),
-                         T, calibration::calibration_sweep};
+  const double c = calibration::differentiator_innovation[static_cast<std::size_t>(n)];
+  if (!std::isnan(T) && !std::isnan(c)) {
+    d.innovation_band = {c, L, static_cast<double>(n + 1), T, calibration::calibration_sweep};
     d.rule = {d.innovation_band.value(), detail::hold_samples(T)};
   }
   return d;

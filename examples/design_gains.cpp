@@ -2,12 +2,13 @@
 // from the bounds you can state, with the conditions they satisfy and the predicted accuracy,
 // then a check on a random plant within those bounds.
 //
-//   design_gains --L1 BOUND --L2 BOUND --T PERIOD [--mu TAU] [--b-min B] [--b-max B]
-//                [--seed N] [--tf SECONDS]
+//   design_gains --L1 BOUND --L2 BOUND --T PERIOD [--L0 BOUND] [--mu TAU] [--b-min B]
+//                [--b-max B] [--seed N] [--tf SECONDS]
 //
 //   --L1     bound on |df/dt| near the sliding set          (required, > 0)
 //   --L2     bound on |d²f/dt²|                             (required, > 0)
 //   --T      sample period [s]                              (required, > 0)
+//   --L0     bound on |f| (optional): integral gains reach it within 1 s
 //   --mu     actuator time constant [s], (mu·s + 1)^-2      (default 0: none)
 //   --b-min, --b-max   band of the input gain b in dσ/dt = f + b·u   (default 1, 1)
 //   --seed   which random plant to simulate                 (default 1)
@@ -52,6 +53,7 @@ void print_help() {
       "  --L1 BOUND        bound on |df/dt| (> 0)\n"
       "  --L2 BOUND        bound on |d2f/dt2| (> 0)\n"
       "  --T PERIOD        sample period in s (> 0)\n"
+      "  --L0 BOUND        bound on |f| (>= 0, optional; default: L0 of the random plant)\n"
       "  --mu TAU          actuator time constant in s (>= 0, default 0)\n"
       "  --b-min B         smallest input gain (> 0, default 1)\n"
       "  --b-max B         largest input gain (>= b-min, default 1)\n"
@@ -67,7 +69,7 @@ struct Options {
 };
 
 Options parse(int argc, char** argv, bool& help) {
-  const ex::CommandLine cl(argc, argv, {"L1", "L2", "T", "mu", "b-min", "b-max", "seed", "tf"},
+  const ex::CommandLine cl(argc, argv, {"L0", "L1", "L2", "T", "mu", "b-min", "b-max", "seed", "tf"},
                            {"help"});
   help = cl.has("help");
   Options o;
@@ -77,6 +79,10 @@ Options parse(int argc, char** argv, bool& help) {
   o.bounds.L1 = ex::parse_positive("L1", *cl.last("L1"));
   o.bounds.L2 = ex::parse_positive("L2", *cl.last("L2"));
   o.bounds.T = ex::parse_positive("T", *cl.last("T"));
+  if (const auto v = cl.last("L0")) {
+    o.bounds.L0 = ex::parse_finite("L0", *v);
+    if (o.bounds.L0 < 0.0) throw ex::UsageError{"--L0 must be >= 0, got '" + *v + "'"};
+  }
   if (const auto v = cl.last("mu")) {
     o.bounds.mu = ex::parse_finite("mu", *v);
     if (o.bounds.mu < 0.0) throw ex::UsageError{"--mu must be >= 0, got '" + *v + "'"};
@@ -133,6 +139,17 @@ struct RandomPlant {
     const double scale = std::min(0.9 * bounds.L1 / slope, 0.9 * bounds.L2 / curvature);
     for (double& x : a) x *= scale;
     gamma = uniform(-1.0, 1.0);
+    // With L0 stated, keep sup|f| ≤ |f0| + Σ a_j + |γ| within it.
+    if (bounds.L0 == bounds.L0 && magnitude() > bounds.L0) {
+      const double shrink = bounds.L0 / magnitude();
+      f0 *= shrink;
+      gamma *= shrink;
+      for (double& x : a) x *= shrink;
+    }
+  }
+  /// |f0| + Σ a_j + |γ| ≥ sup|f|.
+  [[nodiscard]] double magnitude() const noexcept {
+    return std::abs(f0) + a[0] + a[1] + a[2] + std::abs(gamma);
   }
   [[nodiscard]] double f(double t, double sigma) const noexcept {
     double v = f0 + gamma * std::sin(sigma);
@@ -174,12 +191,16 @@ int run(int argc, char** argv) {
     print_help();
     return 0;
   }
-  const design::Bounds& b = o.bounds;
+  const RandomPlant plant(o.bounds, o.seed);
+  design::Bounds b = o.bounds;
+  const bool l0_given = b.L0 == b.L0;
+  if (!l0_given) b.L0 = plant.magnitude();  // as the family states it (README "Choosing gains")
   const auto smooth = design::smooth_controller(b);  // throws (status 2) on bad bounds
   const auto st = design::super_twisting(b);
 
-  std::printf("bounds: L1 = %g, L2 = %g, T = %g s, mu = %g s, b in [%g, %g]\n\n", b.L1, b.L2,
-              b.T, b.mu, b.b_min, b.b_max);
+  std::printf("bounds: L0 = %g%s, L1 = %g, L2 = %g, T = %g s, mu = %g s, b in [%g, %g]\n\n",
+              b.L0, l0_given ? "" : " (not given: the random plant's)", b.L1, b.L2, b.T, b.mu,
+              b.b_min, b.b_max);
   std::printf("smooth controller (eq. 14 structure): u = -k*sigma - alpha1*sig(sigma)^1/2 - "
               "alpha0*int sig(sigma)^1/3 - f_smooth\n");
   std::printf("  %-8s %-11.5g %-8s %-11.5g %-8s %-11.5g\n", "k", smooth.k, "alpha1",
@@ -216,7 +237,6 @@ int run(int argc, char** argv) {
               smooth.filter.manifold_rule.tolerance,
               static_cast<long long>(smooth.observer.rule.hold_samples));
 
-  const RandomPlant plant(b, o.seed);
   std::printf("random plant (seed %d): b = %.4g, sigma(0) = %.4g, f = %.4g", o.seed, plant.b,
               plant.sigma0, plant.f0);
   for (std::size_t j = 0; j < 3; ++j)

@@ -10,13 +10,15 @@
 // max |σ| over [5, 10] s is within predicted_max_abs_sigma, and, for the smooth controller, where
 // the observer and the filter cascade report converged at the end. It requires ≥ 99 % of the
 // cases for each count, and prints the figures. Long run:
-//   HOSM_PROPERTY_CASES=1000 build/clang/tests/test_design_calibration \
-//     "designed controllers stay within their predicted band"
+//   HOSM_PROPERTY_CASES=1000 build/clang/tests/test_design_calibration
+// (the hidden sweeps below do not run without their tag).
 //
 // Calibration sweep ([.calibration], hidden): seed 20261216, HOSM_PROPERTY_CASES cases
-// (default 300, the count calibration.hpp was measured on); prints the quantiles of every ratio measured/(L·T^r) that calibration.hpp
-// turns into a constant (the constant is the largest ratio, rounded up). Twisting runs 40 s
-// (it has no linear term and its reaching phase takes up to ~30 s on this family).
+// (default 300, the count calibration.hpp was measured on); prints the quantiles of every
+// ratio measured/(L·T^r) that calibration.hpp turns into a constant (the constant is the
+// largest ratio, rounded up) and the coverage of the current constant. Twisting is its own
+// hidden test case and runs 40 s (it has no linear term; its reaching phase takes up to
+// ~30 s on this family).
 #include "support/plant_family.hpp"
 
 #include <hosm/design/design.hpp>
@@ -148,7 +150,6 @@ TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
   const std::int64_t n = property_case_count(300);
   Quantiles smooth{"smooth |sigma|/((L1+L2)/b T^2)", calibration::smooth_sigma, {}};
   Quantiles st{"super-twisting |sigma|/(L1/b T^2)", calibration::super_twisting_sigma, {}};
-  Quantiles tw{"twisting |sigma|/(L1/b T^2)", calibration::twisting_sigma, {}};
   Quantiles obs{"observer |e|/(L1/b T^2)", calibration::observer_error, {}};
   Quantiles stage{"stage 1 |x-z3|/((L1+L2)/b T)", calibration::filter_stage_error, {}};
   Quantiles manifold{"stage 2 |J|/((L1+L2)/b T)", calibration::filter_manifold, {}};
@@ -170,15 +171,27 @@ TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
     converged += (r.observer_converged && r.filter_converged) ? 1 : 0;
     const auto s = hosm::testing::run_law(c, design::make_super_twisting_controller<double>(b));
     st.values.push_back(s.max_abs_sigma / (L1 * T * T));
-    const auto t = hosm::testing::run_law(
-        c, hosm::sampled(design::twisting(b).make_law<double>(), b.T), 40.0);
-    tw.values.push_back(t.max_abs_sigma / (L1 * T * T));
     d1.values.push_back(differentiator_ratio<1>(seed, i));
     d2.values.push_back(differentiator_ratio<2>(seed, i));
     d3.values.push_back(differentiator_ratio<3>(seed, i));
   }
   std::printf("calibration sweep, seed %u, %lld cases (converged with the current rules: %lld)\n",
               seed, static_cast<long long>(n), static_cast<long long>(converged));
-  for (Quantiles* q : {&smooth, &st, &tw, &obs, &stage, &manifold, &d1, &d2, &d3}) q->print();
+  for (Quantiles* q : {&smooth, &st, &obs, &stage, &manifold, &d1, &d2, &d3}) q->print();
+  SUCCEED();
+}
+
+TEST_CASE("calibration sweep of the twisting band", "[.calibration]") {
+  constexpr std::uint32_t seed = 20261216;
+  const std::int64_t n = property_case_count(300);
+  Quantiles tw{"twisting |sigma|/(L1/b T^2), 40 s", calibration::twisting_sigma, {}};
+  for (std::int64_t i = 0; i < n; ++i) {
+    const FamilyCase c = draw_family_case(seed, i);
+    const auto& b = c.bounds;
+    const auto t = hosm::testing::run_law(
+        c, hosm::sampled(design::twisting(b).make_law<double>(), b.T), 40.0);
+    tw.values.push_back(t.max_abs_sigma / (b.observed_L1() * b.T * b.T));
+  }
+  tw.print();
   SUCCEED();
 }

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 namespace design = hosm::design;
@@ -85,6 +87,7 @@ struct MotorRun {
   double first_converged = -1;   // first t at which observer and filter both reported converged
   double last_not_converged = -1;
   bool converged_at_1s = true;
+  double converged_fraction = 0.0;  // of the samples in [1, 10] s
 };
 
 template <class Law>
@@ -93,6 +96,7 @@ MotorRun run_motor(hosm::SampledController<Law> controller, double tf = 10.0) {
                         hosm::RK4>
       loop{DcMotor{}, std::move(controller), hosm::IdealActuator<double>{}, 10};
   MotorRun r;
+  std::int64_t after_1s = 0, converged_after_1s = 0;
   loop.run(tf, [&](const auto& s) {
     const auto& comp = s.controller.law().template term<2>();
     const bool converged =
@@ -100,11 +104,16 @@ MotorRun run_motor(hosm::SampledController<Law> controller, double tf = 10.0) {
     if (converged && r.first_converged < 0) r.first_converged = s.time;
     if (!converged) r.last_not_converged = s.time;
     if (std::abs(s.time - 1.0) < 0.5e-3) r.converged_at_1s = converged;
+    if (s.time >= 1.0) {
+      ++after_1s;
+      converged_after_1s += converged ? 1 : 0;
+    }
     if (s.time >= 5.0) {
       r.max_abs_sigma = std::max(r.max_abs_sigma, std::abs(s.sigma));
       r.max_abs_error = std::max(r.max_abs_error, std::abs(s.plant_state[0] - std::sin(s.time)));
     }
   });
+  r.converged_fraction = static_cast<double>(converged_after_1s) / static_cast<double>(after_1s);
   return r;
 }
 
@@ -124,8 +133,9 @@ TEST_CASE("smooth controller design: every condition holds, with the stated gain
     CHECK(d.k * b.b_max * b.T <= 0.2 + 1e-12);
     if (b.mu > 0.0) CHECK(d.k * b.b_max * b.mu <= 0.2 + 1e-12);
     CHECK(d.alpha1 == design::smooth_pi_gain_factor * std::sqrt(b.observed_L1() + b.observed_L2()));
-    CHECK(d.predicted_max_abs_sigma ==
-          design::calibration::smooth_sigma * (b.observed_L1() + b.observed_L2()) * b.T * b.T);
+    const double band =
+        design::calibration::smooth_sigma * (b.observed_L1() + b.observed_L2()) * b.T * b.T;
+    CHECK(std::abs(d.predicted_max_abs_sigma - band) <= 1e-12 * band);
   }
 }
 
@@ -144,7 +154,8 @@ TEST_CASE("super-twisting design: rho0 = 2*L1/b_min and Levant's condition at b_
     CHECK(k2 > C);
     CHECK(k1 * k1 >= 4.0 * C * (k2 + C) / (k2 - C));
   }
-  CHECK(d.predicted_max_abs_sigma == design::calibration::super_twisting_sigma * 4.0 * 1e-6);
+  const double band = design::calibration::super_twisting_sigma * 4.0 * 1e-6;
+  CHECK(std::abs(d.predicted_max_abs_sigma - band) <= 1e-12 * band);
 }
 
 TEST_CASE("twisting design: Levant 1993's three conditions, for every gain in the band") {
@@ -241,8 +252,15 @@ TEST_CASE("DC motor with the paper's filter gains (lambda0 = 2 < sup|f''|) repor
              hosm::DisturbanceCompensation{od.make<double>(),
                                            hosm::FilterCascade{stage1, stage2}};
   const MotorRun r = run_motor(hosm::sampled(law, b.T));
-  INFO("max |sigma| " << r.max_abs_sigma << " first converged " << r.first_converged);
+  const MotorRun designed = run_motor(design::make_smooth_controller<double>(b));
+  INFO("max |sigma| " << r.max_abs_sigma << " (designed: " << designed.max_abs_sigma
+                      << "), converged on " << r.converged_fraction
+                      << " of the samples after 1 s, first at " << r.first_converged);
   CHECK_FALSE(r.converged_at_1s);
-  CHECK(r.last_not_converged > 9.9);              // still not converged at the end
-  CHECK(r.max_abs_sigma > 100.0 * sd.predicted_max_abs_sigma);  // and the accuracy is lost
+  CHECK(r.last_not_converged > 9.9);  // not converged at the end either
+  CHECK(r.converged_fraction < 0.1);
+  CHECK(designed.converged_fraction > 0.5);
+  // And the accuracy is lost: outside the predicted band, and 100 times the designed one's.
+  CHECK(r.max_abs_sigma > sd.predicted_max_abs_sigma);
+  CHECK(r.max_abs_sigma > 100.0 * designed.max_abs_sigma);
 }

@@ -7,7 +7,7 @@
 // cases on every platform):
 //   L1, L2 log-uniform in [0.2, 20]; T log-uniform in [1e-4, 1e-2]; b_min in [0.5, 1],
 //   b_max in [1, 2], the plant's b uniform in [b_min, b_max]; σ(0) in [−5, 5];
-//   f0 in [−2, 2]; ω_j log-uniform in [0.1, 10], φ_j in [0, 2π), a_j random shares, then all
+//   f0 in [−2, 2], stated as L0 = |f0| + Σ a_j + |γ| ≥ sup|f|; ω_j log-uniform in [0.1, 10], φ_j in [0, 2π), a_j random shares, then all
 //   scaled by one factor so that Σ a_j·ω_j ≤ 0.9·L1 and Σ a_j·ω_j² ≤ 0.9·L2 with one of the
 //   two equal (the time part uses 90 % of each bound, one of them fully);
 //   γ in [−1, 1]: the σ-dependent term, whose time derivative γ·cos σ·dσ/dt vanishes on the
@@ -88,6 +88,8 @@ inline std::ostream& operator<<(std::ostream& os, const FamilyCase& c) {
       std::min(0.9 * c.bounds.L1 / c.slope(), 0.9 * c.bounds.L2 / c.curvature());
   for (double& x : c.a) x *= scale;
   c.gamma = uniform(-1.0, 1.0);
+  // L0 ≥ sup|f|, as a user who knows the disturbance's size would state it.
+  c.bounds.L0 = std::abs(c.f0) + c.a[0] + c.a[1] + c.a[2] + std::abs(c.gamma);
   return c;
 }
 

@@ -20,9 +20,14 @@ namespace hosm::design {
 ///  - mu, the time constant [s] of an actuator (μ·s + 1)⁻² after the hold (eq. 17), 0 if none;
 ///  - b_min ≤ b ≤ b_max, the band of the input gain as the controller sees it: the plant's
 ///    b divided by whatever nominal gain the user already divides the control by (1 when the
-///    plant is dσ/dt = f + u). b is taken as constant.
+///    plant is dσ/dt = f + u). b is taken as constant;
+///  - optionally L0 ≥ sup|f| (NaN: not stated). The derivative bounds say nothing about how
+///    far the integral states must travel: an integral gain of 2·L1 needs |f|/L1 seconds to
+///    reach f. With L0 stated, the integral gains are raised so that it takes at most
+///    `integral_reaching_time` (1 s).
 /// NaN means "not stated".
 struct Bounds {
+  double L0 = std::numeric_limits<double>::quiet_NaN();
   double L1 = std::numeric_limits<double>::quiet_NaN();
   double L2 = std::numeric_limits<double>::quiet_NaN();
   double T = std::numeric_limits<double>::quiet_NaN();
@@ -36,6 +41,10 @@ struct Bounds {
   [[nodiscard]] double observed_L1() const noexcept { return L1 / b_min; }
   /// L2 / b_min, the same for the second derivative (what the filter sees).
   [[nodiscard]] double observed_L2() const noexcept { return L2 / b_min; }
+  /// L0 / b_min, or 0 when L0 is not stated.
+  [[nodiscard]] double observed_L0() const noexcept {
+    return L0 == L0 ? L0 / b_min : 0.0;  // NaN: not stated
+  }
 };
 
 /// Which bounds a design needs.
@@ -45,11 +54,12 @@ struct Needs {
 };
 
 /// Checks the bounds a design needs: L1 (and L2 when needed) and T finite and > 0, μ finite and
-/// ≥ 0, 0 < b_min ≤ b_max finite. The error names the bound, e.g.
+/// ≥ 0, 0 < b_min ≤ b_max finite, L0 NaN (not stated) or finite and ≥ 0. The error names the bound, e.g.
 /// "hosm::design::Bounds: parameter 'L2' must be finite and > 0, got nan".
 [[nodiscard]] inline ConfigStatus check(const Bounds& b, Needs needs = {}) noexcept {
   constexpr const char* who = "design::Bounds";
   return config::first_error(
+      std::isnan(b.L0) ? config::ok : config::non_negative(who, "L0", b.L0),
       needs.L1 ? config::positive(who, "L1", b.L1) : config::ok,
       needs.L2 ? config::positive(who, "L2", b.L2) : config::ok,
       config::positive(who, "T", b.T), config::non_negative(who, "mu", b.mu),

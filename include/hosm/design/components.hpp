@@ -52,6 +52,15 @@ inline constexpr const char* shtessel_2003_eq16 =
 inline constexpr double integral_gain_factor = 2.0;
 /// Factor on the proportional gains over Levant's sufficient value.
 inline constexpr double proportional_gain_factor = 1.1;
+/// With L0 stated, integral gains are at least C + L0/integral_reaching_time [s], so that the
+/// integral state (rate gain − C at worst) reaches |f| ≤ L0 within this time.
+inline constexpr double integral_reaching_time = 1.0;
+
+/// The integral gain for a perturbation bound C: 2·C, or C + L0/t_r when that is larger.
+[[nodiscard]] inline double integral_gain(double C, double L0) noexcept {
+  const double by_reach = C + L0 / integral_reaching_time;
+  return integral_gain_factor * C > by_reach ? integral_gain_factor * C : by_reach;
+}
 
 namespace detail {
 /// Levant's sufficient λ² for a given α and perturbation bound C (see the file comment).
@@ -75,7 +84,9 @@ template <class D>
 ///   f̂ = ρ1·sig(σ − σ̂)^½ + ρ0·∫sign(σ − σ̂)dτ,  dσ̂/dt = f̂ + u.
 /// Its error e = σ − σ̂ is Levant's first-order differentiator error with the perturbation
 /// d/dt of what it estimates, bounded by C = L1/b_min (Bounds::observed_L1), so
-/// ρ0 = 2·C and ρ1 = 1.1·√(12·C). The monitor band is |e| ≤ observer_error·C·T².
+/// ρ0 = 2·C (or C + L0/b_min per second of `integral_reaching_time` when L0 is stated and that
+/// is larger) and ρ1 = 1.1·√(4·C·(ρ0 + C)/(ρ0 − C)) (= 1.1·√(12·C) for ρ0 = 2·C). The monitor
+/// band is |e| ≤ observer_error·C·T².
 struct ObserverDesign {
   double rho1 = 0.0;
   double rho0 = 0.0;
@@ -99,7 +110,7 @@ struct ObserverDesign {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
   ObserverDesign d;
   d.C = b.observed_L1();
-  d.rho0 = integral_gain_factor * d.C;
+  d.rho0 = integral_gain(d.C, b.observed_L0());
   d.rho1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.rho0, d.C));
   d.conditions[0] = {"rho0", "rho0 > L1/b_min", shtessel_2003_eq12, d.rho0, d.C, true};
   d.conditions[1] = {"rho1",

@@ -123,7 +123,9 @@ struct SmoothControllerDesign {
 /// Levant's super-twisting with gains (b·ρ1, b·ρ0) and perturbation df/dt (the −kσ term
 /// aside), so Levant's conditions (Levant 1993; in this form Levant 1998) at the worst b,
 /// b_min, give ρ0 > L1/b_min and ρ1² ≥ 4·L1·(b_min·ρ0 + L1)/(b_min²·(b_min·ρ0 − L1)).
-/// ρ0 = 2·L1/b_min, ρ1 = 1.1·√(12·L1)/b_min. (The paper's eq. 19, ρ1 = 1.05, ρ0 = 1.4, meets the
+/// ρ0 = 2·L1/b_min (or L1/b_min + L0/b_min per second of integral_reaching_time, when L0 is
+/// stated and that is larger), ρ1 = 1.1·√ of the bound (1.1·√(12·L1)/b_min for ρ0 = 2·L1/b_min).
+/// (The paper's eq. 19, ρ1 = 1.05, ρ0 = 1.4, meets the
 /// condition on ρ0 for L1 = 1 but not the one on ρ1; its −10σ term carries it.)
 /// predicted_max_abs_sigma = super_twisting_sigma·L1/b_min·T² (calibration.hpp).
 struct SuperTwistingDesign {
@@ -150,7 +152,7 @@ struct SuperTwistingDesign {
   d.k = linear_gain(b);
   const double L1 = b.L1;
   const double bm = b.b_min;
-  d.rho0 = integral_gain_factor * L1 / bm;
+  d.rho0 = integral_gain(L1 / bm, b.observed_L0());
   const auto rho1_squared_min = [&](double rho0) {
     return 4.0 * L1 * (bm * rho0 + L1) / (bm * bm * (bm * rho0 - L1));
   };

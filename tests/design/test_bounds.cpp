@@ -90,3 +90,20 @@ TEST_CASE("a band is c*L*T^r") {
   const design::Band band{3.0, 2.0, 2.0, 1e-2, ""};
   CHECK(std::abs(band.value() - 6e-4) < 1e-18);
 }
+
+TEST_CASE("design bounds: L0 raises L1 and L2 to L0 per second (squared), never lowers them") {
+  design::Bounds b = good();  // L1 = 1, L2 = 2, L0 not stated
+  CHECK(b.observed_L0() == 0.0);
+  CHECK(b.design_L1() == 1.0);
+  CHECK(b.design_L2() == 2.0);
+  b.L0 = 1.5;
+  CHECK(b.design_L1() == 1.5);
+  CHECK(b.design_L2() == 2.0);
+  b.b_min = 0.5;
+  CHECK(b.design_L1() == 3.0);
+  CHECK(b.design_L2() == 4.0);
+  b.L0 = -1.0;
+  const auto s = design::check(b, {.L1 = true, .L2 = true});
+  REQUIRE_FALSE(s.ok());
+  CHECK(std::string(s.parameter) == "L0");
+}

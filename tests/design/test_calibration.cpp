@@ -148,11 +148,11 @@ TEST_CASE("designed controllers stay within their predicted band") {
 TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
   constexpr std::uint32_t seed = 20261216;
   const std::int64_t n = property_case_count(300);
-  Quantiles smooth{"smooth |sigma|/((L1+L2)/b T^2)", calibration::smooth_sigma, {}};
+  Quantiles smooth{"smooth |sigma|/((D1+D2) T^2)", calibration::smooth_sigma, {}};
   Quantiles st{"super-twisting |sigma|/(L1/b T^2)", calibration::super_twisting_sigma, {}};
-  Quantiles obs{"observer |e|/(L1/b T^2)", calibration::observer_error, {}};
-  Quantiles stage{"stage 1 |x-z3|/((L1+L2)/b T)", calibration::filter_stage_error, {}};
-  Quantiles manifold{"stage 2 |J|/((L1+L2)/b T)", calibration::filter_manifold, {}};
+  Quantiles obs{"observer |e|/(D1 T^2)", calibration::observer_error, {}};
+  Quantiles stage{"stage 1 |x-z3|/((D1+D2) T)", calibration::filter_stage_error, {}};
+  Quantiles manifold{"stage 2 |J|/((D1+D2) T)", calibration::filter_manifold, {}};
   Quantiles d1{"differentiator n=1 |z0-f|/(L T^2)", calibration::differentiator_innovation[1], {}};
   Quantiles d2{"differentiator n=2 |z0-f|/(L T^3)", calibration::differentiator_innovation[2], {}};
   Quantiles d3{"differentiator n=3 |z0-f|/(L T^4)", calibration::differentiator_innovation[3], {}};
@@ -160,8 +160,8 @@ TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
   for (std::int64_t i = 0; i < n; ++i) {
     const FamilyCase c = draw_family_case(seed, i);
     const auto& b = c.bounds;
-    const double L1 = b.observed_L1();
-    const double L12 = b.observed_L1() + b.observed_L2();
+    const double L1 = b.design_L1();
+    const double L12 = b.design_L1() + b.design_L2();
     const double T = b.T;
     const auto r = hosm::testing::run_smooth(c);
     smooth.values.push_back(r.max_abs_sigma / (L12 * T * T));
@@ -170,7 +170,7 @@ TEST_CASE("calibration sweep of the predicted bands", "[.calibration]") {
     manifold.values.push_back(r.max_manifold / (L12 * T));
     converged += (r.observer_converged && r.filter_converged) ? 1 : 0;
     const auto s = hosm::testing::run_law(c, design::make_super_twisting_controller<double>(b));
-    st.values.push_back(s.max_abs_sigma / (L1 * T * T));
+    st.values.push_back(s.max_abs_sigma / (b.observed_L1() * T * T));
     d1.values.push_back(differentiator_ratio<1>(seed, i));
     d2.values.push_back(differentiator_ratio<2>(seed, i));
     d3.values.push_back(differentiator_ratio<3>(seed, i));

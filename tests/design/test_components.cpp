@@ -42,7 +42,7 @@ TEST_CASE("observer gains: rho0 = 2*L1/b_min, rho1 = 1.1*sqrt(12*L1/b_min), both
     }
     CHECK(near(d.conditions[1].margin(), 0.21));  // 1.1² − 1
     CHECK(d.rule.enabled());
-    CHECK(near(d.rule.tolerance, design::calibration::observer_error * C * 1e-6));
+    CHECK(near(d.rule.tolerance, design::calibration::observer_error * (C + 1.0 / 0.5) * 1e-6));
     CHECK(d.rule.hold_samples == 50);  // 50 ms at T = 1 ms
   }
 }

@@ -47,3 +47,15 @@ if(TARGET quickstart)
   add_test(NAME examples_quickstart COMMAND quickstart)
   set_tests_properties(examples_quickstart PROPERTIES LABELS "examples" TIMEOUT 300)
 endif()
+
+# design_gains (hosm::design): its command-line contract (bad input: status 2, one line), and
+# a run on a random plant that must land within the predicted band with the monitors converged.
+if(TARGET design_gains)
+  add_test(NAME examples_design_gains_cli
+    COMMAND "${CMAKE_COMMAND}" "-DDESIGN_GAINS=$<TARGET_FILE:design_gains>"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_design_gains_test.cmake")
+  set_tests_properties(examples_design_gains_cli PROPERTIES LABELS "examples" TIMEOUT 600)
+  add_test(NAME examples_design_gains
+    COMMAND design_gains --L1 1 --L2 1 --T 1e-3 --seed 1)
+  set_tests_properties(examples_design_gains PROPERTIES LABELS "examples" TIMEOUT 300)
+endif()

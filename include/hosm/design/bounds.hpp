@@ -23,8 +23,8 @@ namespace hosm::design {
 ///    plant is dσ/dt = f + u). b is taken as constant;
 ///  - optionally L0 ≥ sup|f| (NaN: not stated). The derivative bounds say nothing about how
 ///    far the integral states must travel: an integral gain of 2·L1 needs |f|/L1 seconds to
-///    reach f. With L0 stated, the integral gains are raised so that it takes at most
-///    `integral_reaching_time` (1 s).
+///    reach f. With L0 stated, the observer and the filter are designed for max(L1, L0/1 s)
+///    and max(L2, L0/1 s²) (design_L1, design_L2), so that they acquire f within about 1 s.
 /// NaN means "not stated".
 struct Bounds {
   double L0 = std::numeric_limits<double>::quiet_NaN();
@@ -44,6 +44,19 @@ struct Bounds {
   /// L0 / b_min, or 0 when L0 is not stated.
   [[nodiscard]] double observed_L0() const noexcept {
     return L0 == L0 ? L0 / b_min : 0.0;  // NaN: not stated
+  }
+  /// The bound the observer is designed for: max(L1, L0/t_r)/b_min, t_r = 1 s. An observer
+  /// designed for a larger bound than the true one still meets every condition; designing
+  /// for L0/t_r makes it acquire a disturbance of size L0 within about t_r, which the
+  /// derivative bound alone does not (an integral gain 2·L1 needs |f|/L1 seconds).
+  [[nodiscard]] double design_L1() const noexcept {
+    const double by_size = observed_L0() / 1.0;
+    return observed_L1() > by_size ? observed_L1() : by_size;
+  }
+  /// The same for the filter: max(L2, L0/t_r²)/b_min.
+  [[nodiscard]] double design_L2() const noexcept {
+    const double by_size = observed_L0() / 1.0;
+    return observed_L2() > by_size ? observed_L2() : by_size;
   }
 };
 

@@ -83,14 +83,13 @@ template <class D>
 /// The observer of eq. (12) (eq. 15 is its instance ρ1 = 3, ρ0 = 4):
 ///   f̂ = ρ1·sig(σ − σ̂)^½ + ρ0·∫sign(σ − σ̂)dτ,  dσ̂/dt = f̂ + u.
 /// Its error e = σ − σ̂ is Levant's first-order differentiator error with the perturbation
-/// d/dt of what it estimates, bounded by C = L1/b_min (Bounds::observed_L1), so
-/// ρ0 = 2·C (or C + L0/b_min per second of `integral_reaching_time` when L0 is stated and that
-/// is larger) and ρ1 = 1.1·√(4·C·(ρ0 + C)/(ρ0 − C)) (= 1.1·√(12·C) for ρ0 = 2·C). The monitor
-/// band is |e| ≤ observer_error·C·T².
+/// d/dt of what it estimates, bounded by L1/b_min; it is designed for C = Bounds::design_L1()
+/// = max(L1, L0/1 s)/b_min ≥ that bound: ρ0 = 2·C and ρ1 = 1.1·√(12·C). The monitor band is
+/// |e| ≤ observer_error·(C + C2)·T², C2 = Bounds::design_L2() (C alone without L2).
 struct ObserverDesign {
   double rho1 = 0.0;
   double rho0 = 0.0;
-  double C = 0.0;  ///< the perturbation bound designed for, L1/b_min
+  double C = 0.0;  ///< the perturbation bound designed for, Bounds::design_L1()
   std::array<Condition, 2> conditions{};
   /// The expected band of |σ − σ̂| after convergence (the monitor's tolerance).
   Band error_band{};
@@ -109,17 +108,22 @@ struct ObserverDesign {
 [[nodiscard]] inline Result<ObserverDesign> try_observer(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
   ObserverDesign d;
-  d.C = b.observed_L1();
-  d.rho0 = integral_gain(d.C, b.observed_L0());
+  d.C = b.design_L1();
+  d.rho0 = integral_gain_factor * d.C;
   d.rho1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.rho0, d.C));
-  d.conditions[0] = {"rho0", "rho0 > L1/b_min", shtessel_2003_eq12, d.rho0, d.C, true};
+  d.conditions[0] = {"rho0", "rho0 > L1/b_min", shtessel_2003_eq12, d.rho0, b.observed_L1(),
+                     true};
   d.conditions[1] = {"rho1",
-                     "rho1^2 >= 4*C*(rho0 + C)/(rho0 - C), C = L1/b_min",
+                     "rho1^2 >= 4*C*(rho0 + C)/(rho0 - C), C = max(L1, L0/1s)/b_min",
                      levant_1998,
                      d.rho1 * d.rho1,
                      detail::levant_lambda_squared(d.rho0, d.C),
                      false};
-  d.error_band = {calibration::observer_error, d.C, 2.0, b.T, calibration::calibration_sweep};
+  // With L2 stated, the band grows with it: the observer's input f + (b − 1)·u carries the
+  // closed loop's sampled ripple in u, which the filter's bound sets (one case of the property
+  // test with b = 1.93, L2 = 8.6 had |e| = 67·C·T²).
+  const double L = std::isnan(b.L2) ? d.C : d.C + b.design_L2();
+  d.error_band = {calibration::observer_error, L, 2.0, b.T, calibration::calibration_sweep};
   d.rule = {d.error_band.value(), detail::hold_samples(b.T)};
   return d;
 }
@@ -130,22 +134,23 @@ struct ObserverDesign {
 
 /// The filter cascade of eq. (16): stage 1, a super-twisting filter
 ///   dz3/dt = λ1·sig(f̂ − z3)^½ + λ0·∫sign(f̂ − z3)dτ,
-/// whose error has the perturbation d²f̂/dt², bounded by C2 = L2/b_min once the observer has
-/// converged (f̂ = f/b), so λ0 = 2·C2, λ1 = 1.1·√(12·C2); stage 2, the manifold filter
+/// whose error has the perturbation d²f̂/dt², bounded by L2/b_min once the observer has
+/// converged (f̂ = f/b); it is designed for C2 = Bounds::design_L2() = max(L2, L0/1 s²)/b_min:
+/// λ0 = 2·C2, λ1 = 1.1·√(12·C2); stage 2, the manifold filter
 ///   J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ,  dz1/dt = z2 + k1·sig(J)^½,  dz2/dt = k2·sign(J),
 /// a super-twisting on J whose perturbation is d²z3/dt² + (2/3)·c²·sig(z3 − z1)^⅓ on J = 0,
 /// bounded by C_J = C2 + (2/3)·c² while |z3 − z1| ≤ 1, so k2 = 2·C_J, k1 = 1.1·√(12·C_J).
 /// c = 0.2 (the paper's; any c > 0 makes z1 reach z3 on J = 0, in 3·|z3 − z1|^⅓/c).
 /// On the DC motor of the "real plants" issue the paper's λ0 = 2 was below C2 ≈ 3.6: this
 /// design gives λ0 = 7.2 there. Monitor bands: |f̂ − z3| ≤ filter_stage_error·(C + C2)·T and
-/// |J| ≤ filter_manifold·(C + C2)·T, C = L1/b_min.
+/// |J| ≤ filter_manifold·(C + C2)·T, C = Bounds::design_L1().
 struct FilterDesign {
   double lambda1 = 0.0;
   double lambda0 = 0.0;
   double manifold_gain = 0.2;
   double k1 = 0.0;
   double k2 = 0.0;
-  double C2 = 0.0;  ///< L2/b_min
+  double C2 = 0.0;  ///< Bounds::design_L2()
   double CJ = 0.0;  ///< C2 + (2/3)·c²
   std::array<Condition, 5> conditions{};
   Band stage_error_band{};
@@ -173,23 +178,25 @@ struct FilterDesign {
 [[nodiscard]] inline Result<FilterDesign> try_filter_cascade(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = true}); !s.ok()) return s;
   FilterDesign d;
-  d.C2 = b.observed_L2();
+  d.C2 = b.design_L2();
   d.lambda0 = integral_gain_factor * d.C2;
   d.lambda1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.lambda0, d.C2));
   d.CJ = d.C2 + (2.0 / 3.0) * d.manifold_gain * d.manifold_gain;
   d.k2 = integral_gain_factor * d.CJ;
   d.k1 = proportional_gain_factor * std::sqrt(detail::levant_lambda_squared(d.k2, d.CJ));
   d.conditions[0] = {"lambda0", "lambda0 > L2/b_min (sup of f_hat'')", shtessel_2003_eq16,
-                     d.lambda0, d.C2, true};
-  d.conditions[1] = {"lambda1", "lambda1^2 >= 4*C2*(lambda0 + C2)/(lambda0 - C2)", levant_1998,
+                     d.lambda0, b.observed_L2(), true};
+  d.conditions[1] = {"lambda1",
+                     "lambda1^2 >= 4*C2*(lambda0 + C2)/(lambda0 - C2), C2 = max(L2, L0/1s^2)/b_min",
+                     levant_1998,
                      d.lambda1 * d.lambda1, detail::levant_lambda_squared(d.lambda0, d.C2),
                      false};
   d.conditions[2] = {"manifold_gain", "c > 0 (z1 reaches z3 on J = 0)", shtessel_2003_eq16,
                      d.manifold_gain, 0.0, true};
-  d.conditions[3] = {"k2", "k2 > CJ = L2/b_min + (2/3)*c^2", levant_1998, d.k2, d.CJ, true};
+  d.conditions[3] = {"k2", "k2 > CJ = C2 + (2/3)*c^2", levant_1998, d.k2, d.CJ, true};
   d.conditions[4] = {"k1", "k1^2 >= 4*CJ*(k2 + CJ)/(k2 - CJ)", levant_1998, d.k1 * d.k1,
                      detail::levant_lambda_squared(d.k2, d.CJ), false};
-  const double L = b.observed_L1() + d.C2;
+  const double L = b.design_L1() + d.C2;
   d.stage_error_band = {calibration::filter_stage_error, L, 1.0, b.T,
                         calibration::calibration_sweep};
   d.manifold_band = {calibration::filter_manifold, L, 1.0, b.T, calibration::calibration_sweep};

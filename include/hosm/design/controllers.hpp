@@ -44,7 +44,7 @@ inline constexpr const char* levant_1993 =
   return k;
 }
 
-/// α1 = α0 = smooth_pi_gain_factor·√((L1 + L2)/b_min) (see SmoothControllerDesign).
+/// α1 = α0 = smooth_pi_gain_factor·√(design_L1() + design_L2()) (see SmoothControllerDesign).
 inline constexpr double smooth_pi_gain_factor = 2.0;
 
 namespace detail {
@@ -67,14 +67,14 @@ using SuperTwistingLaw = LawSum<Linear<V>, SuperTwisting<V>>;
 
 /// Gains for the eq. (14) structure:
 ///  - k = linear_gain(bounds);
-///  - α1 = α0 = 2·√((L1 + L2)/b_min). The Theorem asks only α0, α1 > 0 (f = 0): the
+///  - α1 = α0 = 2·√(L), L = design_L1() + design_L2() (= (L1 + L2)/b_min without L0). The Theorem asks only α0, α1 > 0 (f = 0): the
 ///    compensation takes f, the PI term the residual f − f̂_smooth. The values were chosen on
 ///    the calibration family (tests/design/test_calibration.cpp): the paper's α1 = 0.05,
 ///    α0 = 5 left max |σ| up to 500·(L1 + L2)·T² there (4·10⁻⁴ instead of 10⁻⁷ at
 ///    T = 1.5·10⁻⁴); among α1 ∈ {0.5, 2, 5}, α0 ∈ {1, 5}, fixed or ×√L, this had the smallest
 ///    worst case over 40 cases (4.4 against 8.4 for α1 = 2, α0 = 5, in units of (L1+L2)·T²);
 ///  - the observer and the filter of `observer(bounds)` and `filter_cascade(bounds)`.
-/// predicted_max_abs_sigma = smooth_sigma·(L1 + L2)/b_min·T², the calibrated band of max |σ|
+/// predicted_max_abs_sigma = smooth_sigma·L·T², the calibrated band of max |σ|
 /// over the second half of a run that starts at |σ(0)| ≤ 5 and lasts ≥ 8 s (calibration.hpp).
 struct SmoothControllerDesign {
   double k = 0.0;
@@ -102,14 +102,14 @@ struct SmoothControllerDesign {
   SmoothControllerDesign d;
   d.T = b.T;
   d.k = linear_gain(b);
-  d.alpha1 = smooth_pi_gain_factor * std::sqrt(b.observed_L1() + b.observed_L2());
+  d.alpha1 = smooth_pi_gain_factor * std::sqrt(b.design_L1() + b.design_L2());
   d.alpha0 = d.alpha1;
   d.observer = try_observer(b).value();
   d.filter = try_filter_cascade(b).value();
   detail::linear_conditions(b, d.k, d.conditions.data());
   d.conditions[2] = {"alpha1", "alpha1 > 0", shtessel_2003_theorem, d.alpha1, 0.0, true};
   d.conditions[3] = {"alpha0", "alpha0 > 0", shtessel_2003_theorem, d.alpha0, 0.0, true};
-  d.sigma_band = {calibration::smooth_sigma, b.observed_L1() + b.observed_L2(), 2.0, b.T,
+  d.sigma_band = {calibration::smooth_sigma, b.design_L1() + b.design_L2(), 2.0, b.T,
                   calibration::calibration_sweep};
   d.predicted_max_abs_sigma = d.sigma_band.value();
   return d;

@@ -13,7 +13,8 @@
 ///   HOSM_PROPERTY_CASES=300 build/clang/tests/test_design_calibration "[.calibration]"
 /// which prints the quantiles of every ratio and the coverage of each constant. (The gains of
 /// design/components.hpp and design/controllers.hpp are part of the calibration: change one
-/// and the constants must be measured again.)
+/// and the constants must be measured again.) The family has no actuator (μ = 0) and runs in
+/// double: the bands are not calibrated for μ > 0, nor for float's rounding.
 
 #include <array>
 #include <limits>

@@ -44,6 +44,7 @@
 /// Equations: `docs/equations.md#levant-differentiator`, `docs/equations.md#levant-gains`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -192,10 +193,14 @@ class LevantDifferentiator {
     }
     next[idx(N)] = V(z_[idx(N)] - (T * gains_[idx(N)]) * sign(e));
     z_ = next;
+    for_each_channel<V>([&](int i) { monitor_.record(std::abs(channel(e, i)), i); });
   }
 
   /// Every estimate back to 0.
-  void reset() noexcept { z_.fill(zero_signal<V>()); }
+  void reset() noexcept {
+    z_.fill(zero_signal<V>());
+    monitor_.reset();
+  }
   /// z_0 = f0 and the derivative estimates 0: starts without the large initial error.
   void initialize(const V& f0) noexcept {
     reset();
@@ -210,6 +215,18 @@ class LevantDifferentiator {
   [[nodiscard]] scalar_type lambda(int i) const noexcept { return lambdas_[idx(i)]; }
   /// k_i = λ_{N−i}·L^{(i+1)/(N+1)}, the gain of the correction of ż_i. Precondition: 0 ≤ i ≤ N.
   [[nodiscard]] scalar_type gain(int i) const noexcept { return gains_[idx(i)]; }
+
+  /// Convergence monitor (core/convergence.hpp): the measure is the innovation |z0_k − f_k|
+  /// at each advance (z0 is the one-step prediction of f); converged when it stayed within
+  /// `rule.tolerance` for `rule.hold_samples` samples (hosm::design::differentiator gives the
+  /// tolerance μ0·L·T^{N+1}). Without a rule, converged() is false.
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  /// The monitor's measure and verdict (see set_convergence_rule).
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
 
   /// The table gains of `levant_lambdas<N>()` in scalar_type.
   [[nodiscard]] static lambda_array standard_lambdas() noexcept {
@@ -227,6 +244,7 @@ class LevantDifferentiator {
   lambda_array gains_{};
   lambda_array exponents_{};
   state_array z_{};
+  ConvergenceMonitor<V> monitor_{};
 };
 
 }  // namespace hosm

@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-13`, `docs/equations.md#eq-16`.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"
 #include "hosm/filters/super_twisting_filter.hpp"
 
@@ -65,6 +66,20 @@ class FilterCascade {
   [[nodiscard]] const First& first() const noexcept { return first_; }
   /// The second stage.
   [[nodiscard]] const Second& second() const noexcept { return second_; }
+  [[nodiscard]] First& first() noexcept { return first_; }
+  [[nodiscard]] Second& second() noexcept { return second_; }
+
+  /// Both stages' convergence monitors in one (core/convergence.hpp): converged when each
+  /// stage has; otherwise the telemetry of the first stage that has not. Stages without a
+  /// `convergence()` are not monitored.
+  [[nodiscard]] auto convergence() const noexcept
+    requires(requires(const First& a, const Second& b) {
+      a.convergence();
+      b.convergence();
+    })
+  {
+    return worse_of(first_.convergence(), second_.convergence());
+  }
 
  private:
   First first_;

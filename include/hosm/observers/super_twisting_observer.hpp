@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-12`, `docs/equations.md#eq-15`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -77,10 +78,13 @@ class SuperTwistingObserver {
     L w = load_channels<L>(w_, i) + L(T) * sign(load_channels<L>(error_, i));
     apply_clamp(clamp_, w);
     store_channels(w_, i, w);
+    using std::abs;
+    monitor_.record(abs(load_channels<L>(error_, i)), i);
   }
 
   /// σ̂ = w = 0, and the cached e and f̂ = 0.
   void reset() noexcept {
+    monitor_.reset();
     sigma_hat_ = zero_signal<V>();
     w_ = zero_signal<V>();
     error_ = zero_signal<V>();
@@ -100,6 +104,17 @@ class SuperTwistingObserver {
   /// ρ0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
+  /// Convergence monitor (core/convergence.hpp): the measure is the output error
+  /// |σ_k − σ̂_k| of each sample the observer advanced with; it has converged when that stayed
+  /// within `rule.tolerance` for `rule.hold_samples` samples (hosm::design::observer gives
+  /// the tolerance for the stated bounds). Without a rule, converged() is false.
+  void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
+    monitor_.set_rule(rule);
+  }
+  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
+    return monitor_.telemetry();
+  }
+
  private:
   scalar_type rho1_;
   scalar_type rho0_;
@@ -108,6 +123,7 @@ class SuperTwistingObserver {
   V w_ = zero_signal<V>();
   V error_ = zero_signal<V>();
   V f_hat_ = zero_signal<V>();
+  ConvergenceMonitor<V> monitor_{};
 };
 
 /// Deduces the scalar type from the gains.

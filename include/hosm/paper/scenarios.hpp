@@ -211,13 +211,15 @@ template <std::floating_point S>
   return Linear<S>{S(10)} + ContinuousFirstOrder<S>{S(1.05)};
 }
 
-template <class Integ, std::floating_point S, class C, class A>
-[[nodiscard]] ScenarioTrace<S> record_run(Scenario id, const RunSettings<S>& settings,
-                                          C controller, A actuator) {
-  using PlantT = SlidingVariablePlant<S>;
+/// Records one run of `plant` (a plant of the form (1) that exposes `disturbance(t, σ)`, e.g.
+/// a SlidingVariablePlant with another disturbance) under `controller` and `actuator`.
+/// settings.sigma0 is recorded but the plant's own initial state is used.
+template <class Integ, std::floating_point S, class P, class C, class A>
+[[nodiscard]] ScenarioTrace<S> record_plant_run(Scenario id, const RunSettings<S>& settings,
+                                                P plant, C controller, A actuator) {
   using Comp = compensation_of<typename C::law_type>;
-  SampledDataLoop<PlantT, C, A, Integ> loop(PlantT(settings.sigma0), std::move(controller),
-                                            std::move(actuator), settings.substeps);
+  SampledDataLoop<P, C, A, Integ> loop(std::move(plant), std::move(controller),
+                                       std::move(actuator), settings.substeps);
 
   ScenarioTrace<S> trace;
   trace.scenario = id;
@@ -244,6 +246,14 @@ template <class Integ, std::floating_point S, class C, class A>
     }
   });
   return trace;
+}
+
+/// record_plant_run with the paper's plant (1), f = e^σ − 1 + sin t, σ(0) = settings.sigma0.
+template <class Integ, std::floating_point S, class C, class A>
+[[nodiscard]] ScenarioTrace<S> record_run(Scenario id, const RunSettings<S>& settings,
+                                          C controller, A actuator) {
+  return record_plant_run<Integ>(id, settings, SlidingVariablePlant<S>(settings.sigma0),
+                                 std::move(controller), std::move(actuator));
 }
 
 }  // namespace detail

@@ -39,6 +39,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -200,10 +201,8 @@ nb::dict paper_run(const std::string& scenario, double T, int substeps, std::opt
 
 // --- batches ---------------------------------------------------------------------------------
 
-Array2 simulate_batch(const std::string& scenario, const AnyArray& table, int substeps,
-                      const std::string& integrator, unsigned threads) {
-  const hp::Scenario s = scenario_named(scenario);
-  const bool rk4 = is_rk4(integrator);
+/// The table of a batch as a span, after checking its dtype and shape.
+std::span<const double> batch_table(hp::Scenario s, const AnyArray& table) {
   const std::size_t width = hp::batch_layout(s).names.size();
   const std::string want = "a C-contiguous float64 array of shape (B, " + std::to_string(width) + ")";
   require_float64("simulate_batch", "params", want, table);
@@ -211,8 +210,15 @@ Array2 simulate_batch(const std::string& scenario, const AnyArray& table, int su
       (table.shape(0) > 1 && table.stride(0) != static_cast<std::int64_t>(width)) ||
       (table.shape(1) > 1 && table.stride(1) != 1))
     bad_array("simulate_batch", "params", want, table);
+  return {static_cast<const double*>(table.data()), table.shape(0) * width};
+}
+
+Array2 simulate_batch(const std::string& scenario, const AnyArray& table, int substeps,
+                      const std::string& integrator, unsigned threads) {
+  const hp::Scenario s = scenario_named(scenario);
+  const bool rk4 = is_rk4(integrator);
+  const std::span<const double> values = batch_table(s, table);
   const std::size_t rows = table.shape(0);
-  const std::span<const double> values(static_cast<const double*>(table.data()), rows * width);
   std::vector<hp::BatchMetrics> out(rows);
   {
     nb::gil_scoped_release release;
@@ -248,7 +254,12 @@ void law_telemetry(const Law& law, nb::dict& d) {
     d["f_hat"] = Comp::get(law).estimate();
     d["f_hat_smooth"] = Comp::get(law).smooth_estimate();
   }
-  if constexpr (requires { law.integral(); }) d["integral"] = law.integral();
+  if constexpr (requires { law.integral(); }) {
+    if (!d.contains("integral")) d["integral"] = law.integral();
+  }
+  if constexpr (requires { law.term(); }) law_telemetry(law.term(), d);  // Deadbanded
+  if constexpr (requires { law.terms(); })  // LawSum: each term's own
+    std::apply([&d](const auto&... term) { (law_telemetry(term, d), ...); }, law.terms());
 }
 
 template <class Law>
@@ -490,6 +501,14 @@ NB_MODULE(_core, m) {
   nb::list metric_names;
   for (const auto n : hp::batch_metric_names) metric_names.append(std::string(n));
   m.attr("batch_metric_names") = metric_names;
+  m.def(
+      "check_batch",
+      [](const std::string& scenario, const AnyArray& table, int substeps) {
+        const hp::Scenario s = scenario_named(scenario);
+        hp::check_batch(s, batch_table(s, table), substeps);
+      },
+      "scenario"_a, "params"_a, "substeps"_a,
+      "hosm::paper::check_batch: ValueError 'row i: ...' for the first bad row; runs nothing.");
   m.def("simulate_batch", &simulate_batch, "scenario"_a, "params"_a, "substeps"_a,
         "integrator"_a, "threads"_a,
         "hosm::paper::run_batch on std::threads (GIL released); (B, 4) metrics.");

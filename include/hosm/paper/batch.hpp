@@ -67,6 +67,40 @@ struct DisturbanceFamily {
   }
 };
 
+/// The gains of eq. (14) (defaults: the paper's): u = −k·σ − α1·sig(σ)^½ − α0·∫sig(σ)^⅓dτ
+/// − f̂_smooth, with the observer (15) gains ρ1, ρ0 and the paper's filter (16).
+struct Eq14Gains {
+  double k = 10.0, alpha1 = 0.05, alpha0 = 5.0, obs_rho1 = 3.0, obs_rho0 = 4.0;
+};
+/// The gains of eq. (18): eq. (14)'s form with the deadband on the smooth term.
+struct Eq18Gains {
+  double k = 10.0, alpha1 = 0.01, alpha0 = 1.0, deadband = 2.5e-6, obs_rho1 = 3.0,
+         obs_rho0 = 4.0;
+};
+/// The gains of eq. (19): u = −k·σ − ρ1·sig(σ)^½ − ρ0·∫sign(σ)dτ.
+struct Eq19Gains {
+  double k = 10.0, rho1 = 1.05, rho0 = 1.4;
+};
+
+/// Eq. (14) with other gains: the expression of eq14_law, so the same type (Eq14Law) and,
+/// with the default gains, the same numbers. Throws std::invalid_argument on a bad gain.
+[[nodiscard]] inline Eq14Law<double> make_law(const Eq14Gains& g) {
+  return Linear<double>{g.k} + SmoothPI<double>{g.alpha1, g.alpha0} +
+         PaperCompensation<double>{SuperTwistingObserver<double>{g.obs_rho1, g.obs_rho0},
+                                   paper_filter_cascade<double>()};
+}
+/// Eq. (18) with other gains (the expression of eq18_law).
+[[nodiscard]] inline Eq18Law<double> make_law(const Eq18Gains& g) {
+  return Linear<double>{g.k} +
+         Deadbanded{SmoothPI<double>{g.alpha1, g.alpha0}, Deadband<double>{g.deadband}} +
+         PaperCompensation<double>{SuperTwistingObserver<double>{g.obs_rho1, g.obs_rho0},
+                                   paper_filter_cascade<double>()};
+}
+/// Eq. (19) with other gains (the expression of eq19_law).
+[[nodiscard]] inline Eq19Law<double> make_law(const Eq19Gains& g) {
+  return Linear<double>{g.k} + SuperTwisting<double>{g.rho1, g.rho0};
+}
+
 /// A scalar controller that sees σ_k + n_k, with n_k uniform in [−amplitude, amplitude) drawn
 /// from a splitmix64 sequence seeded by `seed` (one draw per sample). The observer and the
 /// advance see the same noisy sample. Models Controller (and exposes law() like
@@ -273,34 +307,23 @@ template <class Integ = Euler>
   // The chattering measure's 50 Hz cutoff must lie below the Nyquist frequency 1/(2T).
   enforce(config::require(T < 0.5 / chattering_cutoff_hz, "simulate_batch", "T", T,
                           "< 0.01 (the 50 Hz chattering cutoff below the Nyquist rate)"));
-  const auto compensation = [&row] {
-    return PaperCompensation<double>{SuperTwistingObserver<double>{row["obs_rho1"], row["obs_rho0"]},
-                                     paper_filter_cascade<double>()};
-  };
   switch (id) {
-      case Scenario::smooth: {
-        // The expression of eq14_law, with the row's gains: the same type, Eq14Law.
-        Eq14Law<double> law = Linear<double>{row["k"]} +
-                              SmoothPI<double>{row["alpha1"], row["alpha0"]} + compensation();
-        return detail::measure_run<Integ>(id, settings, row,
-                                          SampledController<Eq14Law<double>>{std::move(law), T},
-                                          IdealActuator<double>{}, dry);
-      }
-      case Scenario::smooth_actuator: {
-        Eq18Law<double> law =
-            Linear<double>{row["k"]} +
-            Deadbanded{SmoothPI<double>{row["alpha1"], row["alpha0"]},
-                       Deadband<double>{row["deadband"]}} +
-            compensation();
-        return detail::measure_run<Integ>(id, settings, row,
-                                          SampledController<Eq18Law<double>>{std::move(law), T},
-                                          SecondOrderLag<double>{row["mu"]}, dry);
-      }
+    case Scenario::smooth: {
+      const Eq14Gains g{row["k"], row["alpha1"], row["alpha0"], row["obs_rho1"], row["obs_rho0"]};
+      return detail::measure_run<Integ>(id, settings, row,
+                                        SampledController<Eq14Law<double>>{make_law(g), T},
+                                        IdealActuator<double>{}, dry);
+    }
+    case Scenario::smooth_actuator: {
+      const Eq18Gains g{row["k"],        row["alpha1"],   row["alpha0"],
+                        row["deadband"], row["obs_rho1"], row["obs_rho0"]};
+      return detail::measure_run<Integ>(id, settings, row,
+                                        SampledController<Eq18Law<double>>{make_law(g), T},
+                                        SecondOrderLag<double>{row["mu"]}, dry);
+    }
       case Scenario::super_twisting:
       case Scenario::super_twisting_actuator: {
-        Eq19Law<double> law =
-            Linear<double>{row["k"]} + SuperTwisting<double>{row["rho1"], row["rho0"]};
-        SampledController<Eq19Law<double>> c{std::move(law), T};
+        SampledController<Eq19Law<double>> c{make_law(Eq19Gains{row["k"], row["rho1"], row["rho0"]}), T};
         if (id == Scenario::super_twisting)
           return detail::measure_run<Integ>(id, settings, row, std::move(c),
                                             IdealActuator<double>{}, dry);
@@ -314,12 +337,29 @@ template <class Integ = Euler>
                                       IdealActuator<double>{}, dry);
 }
 
+/// Checks every row of `table` (row-major, rows × batch_layout(id).names.size()) through the
+/// constructors the runs use, without running any.
+/// @throws std::invalid_argument "row i: <what>" for the first bad row, or for a table whose
+///         size is not a multiple of the row width.
+inline void check_batch(Scenario id, std::span<const double> table, int substeps) {
+  const std::size_t width = batch_layout(id).names.size();
+  if (table.size() % width != 0)
+    throw std::invalid_argument("simulate_batch: the table must have " + std::to_string(width) +
+                                " columns");
+  for (std::size_t i = 0; i < table.size() / width; ++i) {
+    try {
+      (void)run_batch_row(id, table.subspan(i * width, width), substeps, true);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("row " + std::to_string(i) + ": " + e.what());
+    }
+  }
+}
+
 /// Runs every row of `table` (row-major, rows × batch_layout(id).names.size()) into `out`
 /// (one BatchMetrics per row) on `threads` std::threads (0: hardware_concurrency). Rows are
 /// independent and each is run by one thread, so `out` does not depend on `threads`.
-/// Every row is checked before any is run.
-/// @throws std::invalid_argument "row i: <what>" for the first bad row, or for a table whose
-///         size is not a multiple of the row width or an `out` of the wrong size.
+/// Every row is checked (check_batch) before any is run.
+/// @throws std::invalid_argument as check_batch, or for an `out` of the wrong size.
 template <class Integ = Euler>
 void run_batch(Scenario id, std::span<const double> table, int substeps,
                std::span<BatchMetrics> out, unsigned threads = 0) {
@@ -327,17 +367,9 @@ void run_batch(Scenario id, std::span<const double> table, int substeps,
   if (table.size() % width != 0 || table.size() / width != out.size())
     throw std::invalid_argument("simulate_batch: the table must have " + std::to_string(width) +
                                 " columns and one row per result");
+  check_batch(id, table, substeps);
   const std::size_t rows = out.size();
   const auto row_at = [&](std::size_t i) { return table.subspan(i * width, width); };
-
-  // Check every row first, through the constructors the runs use.
-  for (std::size_t i = 0; i < rows; ++i) {
-    try {
-      (void)run_batch_row<Integ>(id, row_at(i), substeps, true);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("row " + std::to_string(i) + ": " + e.what());
-    }
-  }
 
   if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(rows, 1)));

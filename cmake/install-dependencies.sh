@@ -8,6 +8,10 @@
 #                                            cross toolchains and QEMU, Doxygen, Python
 #                                            bindings' build dependencies (what .ci/run uses)
 #   cmake/install-dependencies.sh --list     print the package list and exit
+#   cmake/install-dependencies.sh --python VENV_DIR
+#                                            also create a venv from Debian's python3 at
+#                                            VENV_DIR (if absent) and pip-install
+#                                            python/requirements.txt into it
 #
 # Idempotent: when every package is present it installs nothing and prints one line.
 # Catch2 v3 on Debian 12 comes from bookworm-backports. If that suite is not configured, the
@@ -19,12 +23,20 @@ set -euo pipefail
 
 group="base"
 list_only=0
-for arg in "$@"; do
+venv_dir=""
+args=("$@")
+for ((i = 0; i < ${#args[@]}; i++)); do
+  arg="${args[i]}"
   case "$arg" in
     --all) group="all" ;;
     --list) list_only=1 ;;
-    -h | --help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "install-dependencies.sh: unknown option '$arg' (use --all, --list or --help)" >&2; exit 2 ;;
+    --python)
+      i=$((i + 1))
+      venv_dir="${args[i]:-}"
+      [[ -n "$venv_dir" ]] || { echo "install-dependencies.sh: --python needs a directory" >&2; exit 2; }
+      ;;
+    -h | --help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-dependencies.sh: unknown option '$arg' (use --all, --list, --python DIR or --help)" >&2; exit 2 ;;
   esac
 done
 
@@ -39,7 +51,22 @@ all_packages=(clang clang-tidy libclang-rt-14-dev
 packages=("${base_packages[@]}")
 if [[ "$group" == all ]]; then
   packages+=("${all_packages[@]}")
+elif [[ -n "$venv_dir" ]]; then
+  packages+=(python3-dev python3-venv python3-pip)
 fi
+
+# --python VENV_DIR: after the system packages, the Python ones (pip, into the venv only).
+python_venv() {
+  [[ -n "$venv_dir" ]] || return 0
+  local here
+  here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  if [[ ! -x "$venv_dir/bin/python" ]]; then
+    echo "hosm dependencies: creating the venv $venv_dir (/usr/bin/python3)"
+    /usr/bin/python3 -m venv "$venv_dir"
+  fi
+  "$venv_dir/bin/python" -m pip install -q --disable-pip-version-check -r "$here/python/requirements.txt"
+  echo "hosm dependencies: python/requirements.txt installed in $venv_dir"
+}
 
 if [[ -r /etc/os-release ]]; then
   # shellcheck disable=SC1091
@@ -70,6 +97,7 @@ done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "hosm dependencies: all ${#packages[@]} packages are present ($group); nothing to install"
+  python_venv
   exit 0
 fi
 
@@ -142,3 +170,4 @@ if [[ ${#backported[@]} -gt 0 ]]; then
   apt_get install -y -qq --no-install-recommends -t bookworm-backports "${backported[@]}"
 fi
 echo "hosm dependencies: installed ${missing[*]}"
+python_venv

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""Throughput of hosm.simulate_batch and hosm.sweep (issue 16), three figures and a sweep.
+
+  1. runs/s per core through Python (simulate_batch, threads=1) against the C++ loop
+     (hosm_bench's batch_row/<scenario>, the same run_batch_row): the overhead;
+  2. scaling of simulate_batch from 1 to all cores (wall time, threads=1 vs threads=N);
+  3. the speed-up against a pure Python loop (math module, scalar) of the same scenario;
+  4. hosm.sweep on a 2-worker LocalCluster against serial, in runs/s.
+
+Every run: the paper's scenario with its default parameters, tf = 2 s, T = 1e-3 s, 100 Euler
+sub-steps (2 000 samples, 2e5 sub-steps). CPU time (time.process_time / Google Benchmark's
+cpu_time) for the per-core figures, wall time for the scaling ones.
+
+    build/python-venv/bin/python bench/python_batch.py \
+        [--hosm-bench build/bench/bench/hosm_bench] [--runs 8] [--repeat 3]
+
+Needs hosm installed (pip install ./python) and, for figure 1, hosm_bench built
+(cmake --preset bench && cmake --build build/bench --target hosm_bench).
+"""
+
+import argparse
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+import hosm
+from hosm import sweep as hs
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+TF = 2.0  # as bench/batch_row.cpp
+
+
+def best_of(repeat, fn, clock):
+    times = []
+    for _ in range(repeat):
+        t0 = clock()
+        fn()
+        times.append(clock() - t0)
+    return min(times)
+
+
+def cpp_reference(hosm_bench, repeat):
+    """{scenario: CPU seconds per run} from hosm_bench --benchmark_filter=^batch_row/."""
+    out = subprocess.run([str(hosm_bench), "--benchmark_filter=^batch_row/",
+                          f"--benchmark_repetitions={repeat}", "--benchmark_format=json"],
+                         check=True, capture_output=True, text=True).stdout
+    per_run = {}
+    for b in json.loads(out)["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        scenario = b["run_name"].split("/", 1)[1]
+        seconds = b["cpu_time"] * {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[b["time_unit"]]
+        per_run[scenario] = min(per_run.get(scenario, math.inf), seconds)
+    return per_run
+
+
+def python_super_twisting(tf=TF, T=1e-3, substeps=100, sigma0=1.0):
+    """Eq. 19 + plant (1), f = e^sigma - 1 + sin t, as a plain Python loop (the math module on
+    floats: faster than NumPy on scalars). Returns max|sigma| over [tf/2, tf]."""
+    k, rho1, rho0 = 10.0, 1.05, 1.4
+    n = math.ceil(tf / T - 1e-9 * max(tf / T, 1.0))
+    tau = T / substeps
+    sigma, w = sigma0, 0.0
+    trace = np.empty(n)
+    exp, sin, sqrt, copysign = math.exp, math.sin, math.sqrt, math.copysign
+    for i in range(n):
+        trace[i] = sigma
+        s = 0.0 if sigma == 0.0 else copysign(1.0, sigma)
+        u = -k * sigma + (-rho1) * (sqrt(abs(sigma)) * s) - rho0 * w
+        w += T * s
+        for j in range(substeps):
+            t = T * (i + j / substeps)
+            sigma = sigma + tau * (exp(sigma) - 1.0 + sin(t) + u)
+    t = np.arange(n) * T
+    return float(np.max(np.abs(trace[t >= tf / 2 - 1e-12])))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--hosm-bench", default=str(REPO / "build" / "bench" / "bench" / "hosm_bench"))
+    p.add_argument("--runs", type=int, default=8, help="rows per simulate_batch call")
+    p.add_argument("--repeat", type=int, default=3, help="repetitions (the best is kept)")
+    a = p.parse_args()
+    cores = os.cpu_count() or 1
+    print(f"hosm {hosm.__name__}: {cores} cores, load average {os.getloadavg()[0]:.1f}")
+
+    # 1. per core, against C++
+    print("\n1. runs/s per core: simulate_batch(threads=1) vs hosm_bench batch_row (CPU time)")
+    cpp = cpp_reference(a.hosm_bench, a.repeat) if pathlib.Path(a.hosm_bench).exists() else {}
+    for scenario in ("smooth", "super_twisting"):
+        params = {"tf": TF}
+        t = best_of(a.repeat, lambda: hosm.simulate_batch(scenario, params, rows=a.runs, threads=1),
+                    time.process_time) / a.runs
+        line = f"   {scenario:15s} Python {1 / t:8.2f} runs/s ({t * 1e3:7.2f} ms/run)"
+        if scenario in cpp:
+            c = cpp[scenario]
+            line += f"   C++ {1 / c:8.2f} runs/s ({c * 1e3:7.2f} ms/run)   overhead {t / c - 1:+.1%}"
+        else:
+            line += "   C++: hosm_bench not found"
+        print(line)
+
+    # 2. scaling
+    print(f"\n2. scaling of simulate_batch, {2 * cores * a.runs // 2} runs of smooth (wall time)")
+    rows = cores * a.runs
+    base = None
+    for threads in sorted({1, cores}):
+        t = best_of(a.repeat, lambda: hosm.simulate_batch("smooth", {"tf": TF}, rows=rows,
+                                                          threads=threads), time.perf_counter)
+        base = base or t
+        print(f"   threads={threads}: {rows / t:8.2f} runs/s   speed-up {base / t:5.2f}x")
+
+    # 3. pure Python
+    print("\n3. against a pure Python loop of super_twisting (CPU time per run)")
+    t_py = best_of(1, python_super_twisting, time.process_time)
+    t_c = best_of(a.repeat, lambda: hosm.simulate_batch("super_twisting", {"tf": TF}, rows=1,
+                                                         threads=1), time.process_time)
+    s_py = python_super_twisting()
+    s_c = float(hosm.simulate_batch("super_twisting", {"tf": TF}, rows=1)["max_abs_sigma"][0])
+    print(f"   pure Python {t_py * 1e3:9.1f} ms/run   hosm {t_c * 1e3:7.2f} ms/run   "
+          f"speed-up {t_py / t_c:6.1f}x   (max|sigma| {s_py:.6e} vs {s_c:.6e})")
+
+    # 4. sweep
+    print("\n4. hosm.sweep, 8x4 grid of smooth (alpha1 x alpha0), chunks of 4 (wall time)")
+    params = hs.grid("smooth", {"alpha1": np.linspace(0.02, 0.2, 8),
+                                "alpha0": np.linspace(1.0, 10.0, 4)}, {"tf": TF})
+    n = len(params["alpha1"])
+    for scheduler in ("serial", "local"):
+        t0 = time.perf_counter()
+        hs.sweep("smooth", params, chunk_size=4, scheduler=scheduler, workers=cores,
+                 progress=False)
+        t = time.perf_counter() - t0
+        print(f"   {scheduler:6s} {n} runs in {t:6.2f} s = {n / t:7.2f} runs/s"
+              + ("  (includes starting and closing the LocalCluster)" if scheduler == "local" else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

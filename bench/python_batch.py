@@ -88,7 +88,8 @@ def main():
     p.add_argument("--repeat", type=int, default=3, help="repetitions (the best is kept)")
     a = p.parse_args()
     cores = os.cpu_count() or 1
-    print(f"hosm {hosm.__name__}: {cores} cores, load average {os.getloadavg()[0]:.1f}")
+    from importlib.metadata import version
+    print(f"hosm {version('hosm')}: {cores} cores, load average {os.getloadavg()[0]:.1f}")
 
     # 1. per core, against C++
     print("\n1. runs/s per core: simulate_batch(threads=1) vs hosm_bench batch_row (CPU time)")
@@ -106,8 +107,8 @@ def main():
         print(line)
 
     # 2. scaling
-    print(f"\n2. scaling of simulate_batch, {2 * cores * a.runs // 2} runs of smooth (wall time)")
     rows = cores * a.runs
+    print(f"\n2. scaling of simulate_batch, {rows} runs of smooth (wall time)")
     base = None
     for threads in sorted({1, cores}):
         t = best_of(a.repeat, lambda: hosm.simulate_batch("smooth", {"tf": TF}, rows=rows,

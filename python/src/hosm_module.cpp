@@ -189,6 +189,8 @@ nb::dict paper_run(const std::string& scenario, double T, int substeps, std::opt
   if (tf) settings.tf = *tf;
   settings.sigma0 = sigma0;
   hosm::enforce(settings.check());
+  hosm::enforce(hosm::config::require(settings.tf / settings.sample_period <= 1e7, "paper.run",
+                                      "tf", settings.tf, "at most 1e7 sample periods (as paper_figures)"));
   std::optional<Recorded> r;
   {
     nb::gil_scoped_release release;
@@ -356,8 +358,8 @@ hosm::ConfigStatus config_horizon(const hp::RunSettings<double>& s) {
   return hosm::config::first_error(
       hosm::config::require(s.substeps >= 1, "simulate", "substeps", s.substeps, ">= 1"),
       hosm::config::require(std::isfinite(s.tf) && s.tf >= 0.0 &&
-                                s.tf / s.sample_period <= 1e8,
-                            "simulate", "tf", s.tf, "finite, >= 0 and at most 1e8 samples"));
+                                s.tf / s.sample_period <= 1e7,
+                            "simulate", "tf", s.tf, "finite, >= 0 and at most 1e7 samples"));
 }
 
 template <class Integ, class Plant, class Law, class Act>

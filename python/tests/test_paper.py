@@ -98,6 +98,7 @@ def test_default_tf_is_the_papers():
     (dict(T=float("nan")), "sample_period"),
     (dict(substeps=0), "substeps"),
     (dict(tf=1e-3), "tf"),
+    (dict(tf=1e5), "tf"),
     (dict(sigma0=float("inf")), "sigma0"),
     (dict(integrator="midpoint"), "integrator"),
 ])

@@ -307,6 +307,9 @@ template <class Integ = Euler>
   // The chattering measure's 50 Hz cutoff must lie below the Nyquist frequency 1/(2T).
   enforce(config::require(T < 0.5 / chattering_cutoff_hz, "simulate_batch", "T", T,
                           "< 0.01 (the 50 Hz chattering cutoff below the Nyquist rate)"));
+  // A run records its trace: at most 1e7 samples (as paper_figures), ~0.5 GB.
+  enforce(config::require(settings.tf / T <= 1e7, "simulate_batch", "tf", settings.tf,
+                          "at most 1e7 sample periods"));
   switch (id) {
     case Scenario::smooth: {
       const Eq14Gains g{row["k"], row["alpha1"], row["alpha0"], row["obs_rho1"], row["obs_rho0"]};

@@ -179,6 +179,23 @@ TEMPLATE_TEST_CASE("hf fraction of a 5 Hz square wave", "[analysis][chattering]"
   CHECK_THAT(fft, WithinAbs(series, 5e-4));
 }
 
+TEST_CASE("hf fraction of a 5 Hz square wave plus 2^40 equals that of the square wave",
+          "[analysis][chattering]") {
+  // ±1 on 2^40 is exact in double; with the mean removed before the FFT the fraction is the
+  // square wave's to within 1e-10 (left in, the DC bin's round-off moves it by ~1e-6).
+  const std::size_t n = 1000;
+  std::vector<double> x(n);
+  std::vector<double> shifted(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = (k % 200) < 100 ? 1.0 : -1.0;
+    shifted[k] = x[k] + 0x1p40;
+  }
+  const double plain = ha::hf_energy_fraction(x, 1e-3);
+  CHECK_THAT(ha::hf_energy_fraction(shifted, 1e-3), WithinAbs(plain, 1e-10));
+  for (std::size_t k = 0; k < n; ++k) shifted[k] = x[k] - 0x1p40;
+  CHECK_THAT(ha::hf_energy_fraction(shifted, 1e-3), WithinAbs(plain, 1e-10));
+}
+
 TEMPLATE_TEST_CASE("hf fraction counts the Nyquist bin once and mirrored bins twice",
                    "[analysis][chattering]", float, double) {
   using T = TestType;
@@ -252,6 +269,22 @@ TEMPLATE_TEST_CASE("hf fraction is invariant to scale and offset", "[analysis][c
     INFO("scale = " << scale);
     CHECK_THAT(static_cast<double>(ha::hf_energy_fraction(y, T(1e-3))),
                WithinAbs(reference, fraction_tol<T>()));
+  }
+  // And with offsets much larger than the signal: the mean is removed before the FFT, so the
+  // DC bin's round-off does not leak into the others. x is rounded to multiples of 2^-8 first
+  // so that x + offset is exact in T (float: offset 2^10, double: 2^40).
+  std::vector<T> q(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k)
+    q[k] = static_cast<T>(std::ldexp(std::round(std::ldexp(static_cast<double>(x[k]), 8)), -8));
+  const double q_reference = static_cast<double>(ha::hf_energy_fraction(q, T(1e-3)));
+  const double offset = std::is_same_v<T, float> ? 0x1p10 : 0x1p40;
+  for (const double shift : {offset, -offset}) {
+    std::vector<T> y(q.size());
+    for (std::size_t k = 0; k < q.size(); ++k)
+      y[k] = static_cast<T>(shift + static_cast<double>(q[k]));
+    INFO("offset = " << shift);
+    CHECK_THAT(static_cast<double>(ha::hf_energy_fraction(y, T(1e-3))),
+               WithinAbs(q_reference, std::is_same_v<T, float> ? 1e-5 : 1e-10));
   }
   // cutoff 0: everything but DC is above it.
   CHECK_THAT(static_cast<double>(ha::hf_energy_fraction(x, T(1e-3), T(0))),

@@ -78,11 +78,45 @@ TEST_CASE("AdaptiveSuperTwisting: alpha stays within [alpha_min, alpha_max]",
     REQUIRE(law.alpha() <= p.alpha_max);
   }
   REQUIRE(law.alpha() == p.alpha_max);
-  for (int k = 0; k < 1000; ++k) {  // |σ| < μ: α shrinks, and stays at α_min or just above
+  // |σ| < μ: α shrinks to α_min, and from there alternates: at α = α_m it grows by T·η (the
+  // branch α ≤ α_m of the law), above α_m it shrinks by T·rate and is clamped back to α_m.
+  int visits = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const double previous = law.alpha();
     law.advance(Sample<double>{k, 0.0, 0.0, 1e-3}, 0.0);
     REQUIRE(law.alpha() >= p.alpha_min);
+    if (previous == p.alpha_min) {
+      ++visits;
+      CAPTURE(k);
+      REQUIRE(law.alpha() == p.alpha_min + 1e-3 * p.eta);
+    } else if (previous > p.alpha_min) {
+      REQUIRE(law.alpha() == std::max(p.alpha_min, previous - 1e-3 * 10.0));
+    }
   }
-  REQUIRE(law.alpha() <= p.alpha_min + 1e-3 * 10.0);
+  REQUIRE(visits >= 450);  // α_m about every other sample once there, never stuck at it
+}
+
+TEST_CASE("AdaptiveSuperTwisting: at alpha = alpha_min the gain grows at eta, also inside the "
+          "band |sigma| <= mu (the branch is alpha > alpha_m, strict)",
+          "[controllers][asta][bounds]") {
+  // The adaptation law of Shtessel, Taleb & Plestan (2012): dα/dt = ω1·√(γ1/2)·sign(|σ| − μ) only for
+  // α > α_m; at α = α_m the gain grows at η whatever σ is. A non-strict α ≥ α_m would pin α at
+  // α_m for ever inside the band (the shrinking branch, clamped at α_m).
+  const P p{10.0, 2.0, 1.0, 1.0, 0.01, 0.1, 3.0, 0.5, 0.1};  // α0 = α_m = 0.1, η = 3/s
+  const double T = 1e-3;
+  for (const double sigma : {0.0, 0.005, -0.005, 0.5}) {
+    CAPTURE(sigma);
+    AdaptiveSuperTwisting<double> law(p);
+    REQUIRE(law.alpha() == p.alpha_min);
+    law.advance(Sample<double>{0, 0.0, sigma, T}, 0.0);
+    REQUIRE(law.alpha() == p.alpha_min + T * p.eta);
+  }
+  // Just above α_m, inside the band, the adaptive branch shrinks α (back to α_m, clamped).
+  P above = p;
+  above.alpha0 = p.alpha_min + 1e-6;
+  AdaptiveSuperTwisting<double> law(above);
+  law.advance(Sample<double>{0, 0.0, 0.0, T}, 0.0);
+  REQUIRE(law.alpha() == p.alpha_min);
 }
 
 TEST_CASE("AdaptiveSuperTwisting: bad parameters are rejected, naming the parameter",

@@ -346,3 +346,145 @@ TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by ch
   REQUIRE(by_channel.fault_count() == 4);
   REQUIRE(whole.fault_count() == 4);
 }
+
+// --- Edges of the fault policy, pinned exactly (issue 19: each of these survived a mutant).
+
+TEMPLATE_TEST_CASE("SampledController: a vector law whose output is non-finite on a finite "
+                   "sigma holds the last applied u on every channel, not 0",
+                   "[controllers][sampled_controller][fault][vector]", float, double) {
+  using S = TestType;
+  using V = Eigen::Matrix<S, 4, 1>;
+  // Linear(max)·σ overflows to ±Inf on a channel with |σ| > 1: a finite σ, a non-finite output.
+  const S huge_gain = std::numeric_limits<S>::max();
+  const auto check_hold = [](auto& c) {
+    const V good(S(0.5), S(-0.25), S(0.125), S(-0.5));
+    const V u0 = c.output(good);
+    const V applied = V(S(-0.5) * u0);  // what a saturation let through: not the output
+    REQUIRE(applied.cwiseAbs().minCoeff() > S(0));
+    c.advance(good, applied);
+    REQUIRE(c.held_output() == applied);
+    V overflowing = good;
+    overflowing[2] = S(4);
+    const V u1 = c.output(overflowing);
+    REQUIRE(c.last_sample_faulted());
+    REQUIRE(c.fault_count() == 1);
+    for (int i = 0; i < 4; ++i) {
+      CAPTURE(i);
+      REQUIRE(u1[i] == applied[i]);
+    }
+    c.advance(overflowing, u1);
+    REQUIRE(c.held_output() == applied);
+  };
+  SECTION("a ChannelwiseLaw (run lane by lane)") {
+    auto law = Linear<V>(huge_gain) + SmoothPI<V>(S(1), S(1));
+    STATIC_REQUIRE(hosm::ChannelwiseLaw<decltype(law)>);
+    SampledController<decltype(law)> c(law, S(1e-3));
+    check_hold(c);
+  }
+  SECTION("a whole-signal law") {
+    auto law = hosm::sum(hosm::test::WholeSignalOnly<Linear<V>>{Linear<V>(huge_gain)},
+                         hosm::test::WholeSignalOnly<SmoothPI<V>>{SmoothPI<V>(S(1), S(1))});
+    STATIC_REQUIRE_FALSE(hosm::ChannelwiseLaw<decltype(law)>);
+    SampledController<decltype(law)> c(law, S(1e-3));
+    check_hold(c);
+  }
+}
+
+TEST_CASE("SampledController: the law is reset on exactly the recovery_samples-th consecutive "
+          "non-finite output, and a good sample restarts the count",
+          "[controllers][sampled_controller][fault][recovery]") {
+  using C = SampledController<Eq14Like>;
+  // The README and the class comment promise 8.
+  STATIC_REQUIRE(C::recovery_samples == 8);
+  constexpr double T = 1e-3;
+  constexpr double absurd = 1e308;  // finite, but −10·σ overflows: a non-finite output
+  auto c = hosm::sampled(eq14_like(), T);
+  const std::array<double, 7> initial = states_of(c);
+  const auto good_sample = [&c] {
+    const double u = c.output(0.2);
+    REQUIRE_FALSE(c.last_sample_faulted());
+    c.advance(0.2, u);
+  };
+  const auto absurd_sample = [&c, absurd] {
+    const double u = c.output(absurd);
+    REQUIRE(c.last_sample_faulted());
+    REQUIRE(std::isfinite(u));
+    c.advance(absurd, u);
+  };
+  for (int k = 0; k < 10; ++k) good_sample();
+  const std::array<double, 7> moved = states_of(c);
+  REQUIRE(moved != initial);
+
+  // recovery_samples − 1 in a row: ordinary faults, the states are kept.
+  for (std::int64_t j = 1; j < C::recovery_samples; ++j) {
+    CAPTURE(j);
+    absurd_sample();
+    REQUIRE(c.law_resets() == 0);
+    REQUIRE(states_of(c) == moved);
+  }
+  // A good sample in between restarts the count ...
+  good_sample();
+  const std::array<double, 7> moved_again = states_of(c);
+  for (std::int64_t j = 1; j < C::recovery_samples; ++j) {
+    CAPTURE(j);
+    absurd_sample();
+    REQUIRE(c.law_resets() == 0);
+    REQUIRE(states_of(c) == moved_again);
+  }
+  // ... so only the recovery_samples-th in a row resets the law to its initial states.
+  absurd_sample();
+  REQUIRE(c.law_resets() == 1);
+  REQUIRE(states_of(c) == initial);
+  // And the count starts again from the reset: exactly recovery_samples more for the next one.
+  for (std::int64_t j = 1; j < C::recovery_samples; ++j) absurd_sample();
+  REQUIRE(c.law_resets() == 1);
+  absurd_sample();
+  REQUIRE(c.law_resets() == 2);
+  REQUIRE(c.fault_count() == 3 * C::recovery_samples - 1);
+  REQUIRE(c.sample_index() == 11 + 3 * C::recovery_samples - 1);
+}
+
+// Why `advance` checks σ again although `output` already did: the protocol (output(σ_k), then
+// advance(σ_k, u)) does not make `output` a precondition of `advance`. A loop that keeps a
+// standby controller tracking the applied control (bumpless transfer) calls only `advance`,
+// and a caller may pass advance a σ that differs from the one given to output. Without the
+// check in `advance`, a NaN σ there would reach the law's integrators and poison them for good.
+TEST_CASE("SampledController: advance checks sigma itself, so an advance without output, or "
+          "with another sigma, cannot poison the states",
+          "[controllers][sampled_controller][fault]") {
+  constexpr double T = 1e-3;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  SampledController<Eq14Like> c(eq14_like(), T, 10.0);
+  for (int k = 0; k < 10; ++k) {
+    const double u = c.output(0.3);
+    c.advance(0.3, u);
+  }
+  const std::array<double, 7> before = states_of(c);
+  const double held = c.held_output();
+
+  SECTION("advance alone (a standby controller tracking the applied u)") {
+    c.advance(nan, 0.5);
+    REQUIRE(states_of(c) == before);
+    c.advance(-inf, 0.5);
+    REQUIRE(states_of(c) == before);
+    c.advance(20.0, 0.5);  // outside the plausible range ±10
+    REQUIRE(states_of(c) == before);
+    REQUIRE(c.fault_count() == 3);
+    REQUIRE(c.held_output() == held);
+    // A good σ on its own does advance (tracking works).
+    c.advance(0.3, 0.5);
+    REQUIRE(states_of(c) != before);
+    REQUIRE(c.held_output() == 0.5);
+    REQUIRE(c.fault_count() == 3);
+  }
+  SECTION("output with a good sigma, advance with a bad one") {
+    const double u = c.output(0.3);
+    REQUIRE_FALSE(c.last_sample_faulted());
+    c.advance(nan, u);
+    REQUIRE(states_of(c) == before);
+    REQUIRE(c.fault_count() == 1);
+    REQUIRE(c.held_output() == held);
+  }
+  for (const double s : states_of(c)) REQUIRE(std::isfinite(s));
+}

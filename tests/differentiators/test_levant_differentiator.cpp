@@ -117,14 +117,75 @@ const std::vector<double> kPeriods{0.01, 0.005, 0.0025, 0.00125};
 
 }  // namespace
 
-TEST_CASE("LevantDifferentiator: the standard gains are Levant's (2018) table",
+namespace {
+namespace published {
+
+// The parameters λ_0 … λ_n of the non-recursive n-th order differentiator, transcribed from
+// A. Levant, "Sliding-mode-based differentiation and filtering", IEEE Trans. Automatic Control
+// 63(9), 2018, the parameter table of the non-recursive form (tabulated again by Levant &
+// Livne 2020, "Robust exact filtering differentiators", and in the Robust Exact Differentiator
+// Toolbox, Andritsch et al. 2021, Reichhartinger's group), for n = 1 … 7.
+// Test data, typed in from the publication, not copied from the header.
+constexpr double n1[] = {1.1, 1.5};
+constexpr double n2[] = {1.1, 2.12, 2};
+constexpr double n3[] = {1.1, 3.06, 4.16, 3};
+constexpr double n4[] = {1.1, 4.57, 9.30, 10.03, 5};
+constexpr double n5[] = {1.1, 6.75, 20.26, 32.24, 23.72, 7};
+constexpr double n6[] = {1.1, 9.91, 43.65, 101.96, 110.08, 47.69, 10};
+constexpr double n7[] = {1.1, 14.13, 88.78, 295.74, 455.40, 281.37, 84.14, 12};
+
+// The recursive-form sequence of the same paper (Levant 2018): λ̃ = 1.1, 1.5, 2, 3, 5, 7, 10,
+// 12, the n-th order recursive differentiator using λ̃_0 … λ̃_n. (Levant 2003, Int. J. Control
+// 76(9/10), gave 1.1, 1.5, 2, 3, 5, 8 for n ≤ 5; the 2018 sequence replaced 8 by 7.)
+constexpr double recursive[] = {1.1, 1.5, 2, 3, 5, 7, 10, 12};
+
+}  // namespace published
+
+/// The non-recursive parameters of order n from the recursive ones: writing the recursive
+/// differentiator out, the gain of ⌊z_0 − f⌉^{j/(n+1)} in ż_{n−j} is λ_j = λ̃_j·λ_{j+1}^{j/(j+1)}
+/// (times a power of L), with λ_n = λ̃_n.
+std::vector<double> from_recursive(int n) {
+  std::vector<double> lambda(static_cast<std::size_t>(n + 1));
+  lambda[static_cast<std::size_t>(n)] = published::recursive[n];
+  for (int j = n - 1; j >= 0; --j)
+    lambda[static_cast<std::size_t>(j)] =
+        published::recursive[j] *
+        std::pow(lambda[static_cast<std::size_t>(j + 1)], static_cast<double>(j) / (j + 1));
+  return lambda;
+}
+
+template <int N, std::size_t M>
+void require_published(const double (&table)[M]) {
+  static_assert(M == N + 1);
+  const auto header = hosm::levant_lambdas<N>();
+  const LevantDifferentiator<double, N> d(1.0);
+  const std::vector<double> derived = from_recursive(N);
+  for (int i = 0; i <= N; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    CAPTURE(N, i, table[u], header[u], derived[u]);
+    REQUIRE(header[u] == table[u]);
+    REQUIRE(d.lambda(i) == table[u]);
+    // The published table is the recursive sequence converted and rounded to 2 decimals.
+    REQUIRE(std::fabs(derived[u] - table[u]) <= 0.0075);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("LevantDifferentiator: the standard gains are Levant's (2018) published table, "
+          "for every order n = 1 … 7",
           "[differentiators][levant]") {
-  REQUIRE(hosm::levant_lambdas<1>() == std::array<double, 2>{1.1, 1.5});
-  REQUIRE(hosm::levant_lambdas<2>() == std::array<double, 3>{1.1, 2.12, 2.0});
-  REQUIRE(hosm::levant_lambdas<3>() == std::array<double, 4>{1.1, 3.06, 4.16, 3.0});
-  REQUIRE(hosm::levant_lambdas<4>() == std::array<double, 5>{1.1, 4.57, 9.30, 10.03, 5.0});
-  REQUIRE(hosm::levant_lambdas<5>() ==
-          std::array<double, 6>{1.1, 6.75, 20.26, 32.24, 23.72, 7.0});
+  require_published<1>(published::n1);
+  require_published<2>(published::n2);
+  require_published<3>(published::n3);
+  require_published<4>(published::n4);
+  require_published<5>(published::n5);
+  require_published<6>(published::n6);
+  require_published<7>(published::n7);
+}
+
+TEST_CASE("LevantDifferentiator: gains k_i = lambda_{n-i} L^{(i+1)/(n+1)}",
+          "[differentiators][levant]") {
   // k_i = λ_{n−i}·L^{(i+1)/(n+1)}
   const LevantDifferentiator<double, 2> d(8.0);
   REQUIRE_THAT(d.gain(0), close_to(2.0 * 2.0, 1e-14));          // λ2·8^{1/3}

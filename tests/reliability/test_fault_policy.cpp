@@ -176,16 +176,30 @@ TEST_CASE("States overflowed by a long, finite but absurd sigma are reset, and t
   // would be non-finite for every σ. The controller holds its output, resets the law after
   // SampledController::recovery_samples such samples, and in closed loop afterwards it
   // re-converges.
+  using C = hosm::SampledController<hosm::paper::Eq14Law<double>>;
   auto c = hosm::paper::eq14<double>(T);
   bool outputs_finite = true;
+  // Every reset must come on exactly the recovery_samples-th consecutive faulted sample (at
+  // σ = 1e306 every fault is a non-finite output: the applied control is the finite held one).
+  std::int64_t run = 0;
+  std::int64_t resets_seen = 0;
+  std::vector<std::int64_t> runs_at_reset;
   for (int k = 0; k < 20000; ++k) {
     const double u = c.output(1e306);
     outputs_finite = outputs_finite && std::isfinite(u);
+    run = c.last_sample_faulted() ? run + 1 : 0;
+    if (c.law_resets() != resets_seen) {
+      resets_seen = c.law_resets();
+      runs_at_reset.push_back(run);
+      run = 0;
+    }
     c.advance(1e306, u);
   }
   CHECK(outputs_finite);
-  CHECK(c.law_resets() >= 1);
-  CHECK(c.fault_count() >= hosm::SampledController<hosm::paper::Eq14Law<double>>::recovery_samples);
+  REQUIRE(c.law_resets() >= 1);
+  REQUIRE(runs_at_reset.size() == static_cast<std::size_t>(c.law_resets()));
+  for (const std::int64_t r : runs_at_reset) CHECK(r == C::recovery_samples);
+  CHECK(c.fault_count() >= C::recovery_samples * c.law_resets());
 
   // Finite, though: without a plausible range the huge control that was applied has already
   // done its harm, and the regrown states keep the output absurd; the range check below is

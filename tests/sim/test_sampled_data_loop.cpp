@@ -264,6 +264,11 @@ TEST_CASE("run(tf) runs ceil(tf/T) samples and continues where it stopped",
     CHECK(loop.samples_until(1.5e-3) == 2);
     CHECK(loop.samples_until(0.3) == 300);  // 0.3/1e-3 = 299.99999999999994
     CHECK(loop.samples_until(20.0) == 20000);
+    // The allowance is needed: 4.001/1e-3 = 4001.0000000000005 in double, whose ceil is 4002,
+    // though tf is 4001 periods. And it is small: 1e-8 s past 4.001 is one more sample.
+    CHECK(4.001 / 1e-3 > 4001.0);
+    CHECK(loop.samples_until(4.001) == 4001);
+    CHECK(loop.samples_until(4.001 + 1e-8) == 4002);
   }
   SECTION("a second run continues the first, sample by sample") {
     auto split = make();

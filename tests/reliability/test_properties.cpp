@@ -1,6 +1,6 @@
 // Seeded property tests of the eq. 14 closed loop (Catch2 generators).
 //
-// Each case draws, from Catch2's seed (`--rng-seed <n>`) and its own index:
+// Each case draws, from a fixed seed (HOSM_SEED, default 20030906) and its own index:
 //   gains in valid ranges around the paper's (k ∈ [5, 20], α1 ∈ [0.01, 0.5], α0 ∈ [1, 10],
 //   observer ρ0 ∈ [2, 5], ρ1 = c·√ρ0 with c ∈ [1.2, 2] — the paper has k = 10, α1 = 0.05,
 //   α0 = 5, ρ0 = 4, ρ1 = 3 = 1.5·√4);
@@ -15,14 +15,15 @@
 //   - converged: max |σ| over [12, 14] s ≤ 1e-4 = 100·T² (the paper's gains reach ~1e-6;
 //     over these ranges the worst of 3000 cases was 5e-5, the slowest settled at 10.6 s).
 //
-// Case count: HOSM_PROPERTY_CASES (default 1000). A long run, e.g.
-//   HOSM_PROPERTY_CASES=1000000 build/test/tests/test_reliability_properties --rng-seed 42
-// A failing case prints its index, seed and parameters; rerun it with the same seed.
+// Case count: HOSM_PROPERTY_CASES (default 1000). The seed is fixed, not Catch2's (which is
+// random per run unless --rng-seed is given, and ctest gives none), so every run of the suite
+// checks the same cases and a failure, or a mutant it kills, reproduces. Other cases:
+//   HOSM_SEED=42 HOSM_PROPERTY_CASES=1000000 build/test/tests/test_reliability_properties
+// A failing case prints its index, seed and parameters; rerun it with the same HOSM_SEED.
 #include "reliability/reliability_support.hpp"
 
 #include <hosm/hosm.hpp>
 
-#include <catch2/catch_get_random_seed.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/generators/catch_generators.hpp>
 
@@ -53,6 +54,16 @@ std::ostream& operator<<(std::ostream& os, const Eq14Case& c) {
             << " rho0=" << g.rho0 << " sigma0=" << c.sigma0 << " f=" << c.f.bias << "+"
             << c.f.a1 << "*sin(" << c.f.w1 << "t+" << c.f.p1 << ")+" << c.f.a2 << "*sin("
             << c.f.w2 << "t+" << c.f.p2 << ")";
+}
+
+/// HOSM_SEED (a decimal number), or the default.
+constexpr std::uint32_t default_seed = 20030906u;
+std::uint32_t property_seed() {
+  const char* text = std::getenv("HOSM_SEED");
+  if (text == nullptr || *text == '\0') return default_seed;
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(text, &end, 10);
+  return (*end == '\0' && n <= 0xffffffffull) ? static_cast<std::uint32_t>(n) : default_seed;
 }
 
 /// HOSM_PROPERTY_CASES, or 1000.
@@ -99,11 +110,11 @@ Eq14Case draw_case(std::uint32_t seed, std::int64_t index) {
   return c;
 }
 
-/// A Catch2 generator of `count` cases from Catch2's seed.
+/// A Catch2 generator of `count` cases from property_seed().
 class Eq14CaseGenerator final : public Catch::Generators::IGenerator<Eq14Case> {
  public:
   explicit Eq14CaseGenerator(std::int64_t count)
-      : seed_(Catch::getSeed()), count_(count), current_(draw_case(seed_, 0)) {}
+      : seed_(property_seed()), count_(count), current_(draw_case(seed_, 0)) {}
   [[nodiscard]] const Eq14Case& get() const override { return current_; }
   bool next() override {
     if (current_.index + 1 >= count_) return false;
@@ -190,4 +201,19 @@ TEST_CASE("The property cases are a function of the seed and the index only", "[
     REQUIRE(std::abs(c.f.bias) <= 2.0);
     REQUIRE(c.f.derivative_bound() <= std::min(1.5, 0.5 * c.gains.rho0) + 1e-12);
   }
+}
+
+TEST_CASE("The property run's seed is HOSM_SEED or a fixed default, never Catch2's random one",
+          "[property]") {
+  const char* text = std::getenv("HOSM_SEED");
+  if (text == nullptr || *text == '\0') {
+    CHECK(property_seed() == default_seed);
+  } else {
+    CHECK(property_seed() == static_cast<std::uint32_t>(std::strtoull(text, nullptr, 10)));
+  }
+  // Two generators built one after the other draw the same first case.
+  Eq14CaseGenerator first(3);
+  Eq14CaseGenerator second(3);
+  CHECK(first.get().seed == second.get().seed);
+  CHECK(first.get().sigma0 == second.get().sigma0);
 }

@@ -488,3 +488,26 @@ TEST_CASE("SampledController: advance checks sigma itself, so an advance without
   }
   for (const double s : states_of(c)) REQUIRE(std::isfinite(s));
 }
+
+TEST_CASE("SampledController: the plausible range is closed, |sigma| = max_abs_sigma is a good "
+          "sample, and without a range the largest finite sigma is one too",
+          "[controllers][sampled_controller][fault]") {
+  SampledController<Linear<double>> ranged(Linear<double>(1e-3), 1e-3, 2.0);
+  for (const double s : {2.0, -2.0}) {
+    (void)ranged.output(s);
+    CHECK_FALSE(ranged.last_sample_faulted());
+    ranged.advance(s, 0.0);
+  }
+  (void)ranged.output(std::nextafter(2.0, 3.0));
+  CHECK(ranged.last_sample_faulted());
+  ranged.advance(std::nextafter(2.0, 3.0), 0.0);
+  CHECK(ranged.fault_count() == 1);
+
+  using V = Eigen::Vector2d;
+  auto unranged = hosm::sampled(Linear<V>(1e-300), 1e-3);
+  const V largest(std::numeric_limits<double>::max(), -std::numeric_limits<double>::max());
+  (void)unranged.output(largest);
+  CHECK_FALSE(unranged.last_sample_faulted());
+  unranged.advance(largest, V::Zero());
+  CHECK(unranged.fault_count() == 0);
+}

@@ -33,7 +33,9 @@ from __future__ import annotations
 import argparse
 import filecmp
 import os
+import resource
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -58,6 +60,7 @@ class Mutant:
     status: str = ""
     detail: str = ""
     seconds: float = 0.0
+    cpu: float = 0.0
     failed_tests: list[str] = field(default_factory=list)
 
 
@@ -163,6 +166,11 @@ def configure(src: Path, build: Path, jobs: int) -> None:
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
+def children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def ctest_regex(targets: list[str]) -> str:
     return "^(" + "|".join(targets) + "):"
 
@@ -173,11 +181,15 @@ def split_targets(targets: list[str]) -> tuple[list[str], list[str]]:
 
 
 def failed_tests(ctest_output: str) -> list[str]:
-    names = []
+    """The names ctest lists after "The following tests FAILED:" ("  12 - name (Failed)")."""
+    names, listing = [], False
     for line in ctest_output.splitlines():
-        line = line.strip()
-        if line and line[0].isdigit() and " - " in line and "(" in line:
-            names.append(line.split(" - ", 1)[1].rsplit(" (", 1)[0])
+        if line.startswith("The following tests FAILED:"):
+            listing = True
+        elif listing and " - " in line:
+            names.append(line.split(" - ", 1)[1].rsplit(" (", 1)[0].strip())
+        elif listing and line.strip():
+            break
     return names
 
 
@@ -226,9 +238,10 @@ def test_mutant(m: Mutant, src: Path, build: Path, logs: Path, args) -> None:
 
 def write_reports(mutants: list[Mutant], out: Path, score: float | None, summary: str) -> None:
     with (out / "report.tsv").open("w", encoding="utf-8") as f:
-        f.write("id\tstatus\tseconds\tfile\tdetail\treason\n")
+        f.write("id\tci\tstatus\tseconds\tcpu_seconds\tfile\tdetail\treason\n")
         for m in mutants:
-            f.write(f"{m.id}\t{m.status}\t{m.seconds:.1f}\t{m.file}\t{m.detail}\t{m.reason}\n")
+            f.write(f"{m.id}\t{'ci' if m.ci else '-'}\t{m.status}\t{m.seconds:.1f}\t"
+                    f"{m.cpu:.1f}\t{m.file}\t{m.detail}\t{m.reason}\n")
     with (out / "report.md").open("w", encoding="utf-8") as f:
         f.write("# hosm mutation report\n\n" + summary + "\n\n")
         f.write("| id | status | s | file | reason | detail |\n|---|---|---|---|---|---|\n")
@@ -295,32 +308,46 @@ def main() -> int:
     src, build, logs = work / "src", work / "build", work / "logs"
     logs.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit("terminated"))  # revert via finally
     sync_scratch(src)
     configure(src, build, args.jobs)
 
-    runnable = [m for m in mutants if m.status != "invalid"]
-    # 2. Baseline: the unmutated tree must build and pass every test the mutants will run.
-    if not args.no_baseline and runnable:
-        static, dynamic = split_targets(sorted({t for m in runnable for t in m.targets}))
-        print(f"baseline: building {len(static) + len(dynamic)} targets", flush=True)
-        code, _ = run(["ninja", "-C", str(build), f"-j{args.jobs}", *static, *dynamic],
-                      args.build_timeout * 3, logs / "baseline.build.log")
+    # CI-subset mutants first, so that a long full run has the CI subset's results early.
+    runnable = sorted((m for m in mutants if m.status != "invalid"), key=lambda m: not m.ci)
+    baselined: set[str] = set()
+
+    def baseline(targets: list[str]) -> None:
+        """The unmutated tree must build and pass the tests a mutant runs: checked once per
+        target, just before the first mutant that needs it."""
+        todo = [t for t in targets if t not in baselined]
+        if not todo or args.no_baseline:
+            return
+        b0 = time.monotonic()
+        code, _ = run(["ninja", "-C", str(build), f"-j{args.jobs}", *todo],
+                      args.build_timeout, logs / "baseline.build.log")
         if code != 0:
-            sys.exit(f"baseline build failed, see {logs / 'baseline.build.log'}")
+            sys.exit(f"baseline build of {' '.join(todo)} failed without any mutant, see "
+                     f"{logs / 'baseline.build.log'}")
+        _, dynamic = split_targets(todo)
         if dynamic:
             code, _ = run(["ctest", "--test-dir", str(build), "-R", ctest_regex(dynamic),
                            "-j", str(args.jobs), "--timeout", str(args.timeout)],
                           args.timeout * 4, logs / "baseline.ctest.log")
             if code != 0:
-                sys.exit(f"baseline tests fail without any mutant, see "
+                sys.exit(f"baseline tests of {' '.join(dynamic)} fail without any mutant, see "
                          f"{logs / 'baseline.ctest.log'}")
-        print(f"baseline: green ({time.monotonic() - t0:.0f} s)", flush=True)
+        baselined.update(todo)
+        print(f"baseline: {' '.join(todo)} green ({time.monotonic() - b0:.0f} s)", flush=True)
 
-    # 3. The mutants, one at a time.
+    # 2. The mutants, one at a time.
     for n, m in enumerate(runnable, start=1):
+        baseline(m.targets)
+        cpu0 = children_cpu()
         test_mutant(m, src, build, logs, args)
-        print(f"[{n}/{len(runnable)}] {m.id:<6} {m.status:<13} {m.seconds:6.1f} s  {m.file}"
-              f"  {m.detail}", flush=True)
+        m.cpu = children_cpu() - cpu0
+        print(f"[{n}/{len(runnable)}] {m.id:<6} {m.status:<13} {m.seconds:6.1f} s "
+              f"({m.cpu:5.1f} s CPU)  {m.file}  {m.detail}", flush=True)
+        write_reports(mutants, work, None, f"Partial: {n} of {len(runnable)} mutants run.")
 
     counts = {s: sum(m.status == s for m in mutants)
               for s in ("killed", "timeout", "survived", "compile-error", "invalid")}
@@ -330,12 +357,15 @@ def main() -> int:
     unreviewed = [m for m in mutants if m.status == "survived" and m.id not in allowed]
     stale = [m.id for m in mutants if m.id in allowed and m.status in ("killed", "timeout")]
     elapsed = time.monotonic() - t0
+    cpu = children_cpu()  # builds and tests: what they cost on an idle machine
     summary = (f"{len(mutants)} mutants: {counts['killed']} killed, {counts['timeout']} timeout, "
                f"{counts['survived']} survived ({len(unreviewed)} not on the allow-list), "
                f"{counts['compile-error']} compile-error, {counts['invalid']} invalid. "
                f"Score {detected}/{scored} = "
                + (f"{100 * score:.1f} %" if score is not None else "n/a")
-               + f". {elapsed:.0f} s.")
+               + f". {elapsed:.0f} s wall, {cpu:.0f} s CPU in builds and tests (so on an "
+               f"idle machine between {cpu / args.jobs:.0f} s, every one of --jobs "
+               f"{args.jobs} cores busy, and {cpu:.0f} s, one).")
     write_reports(mutants, work, score, summary)
     print("\n" + summary)
     for m in unreviewed:

@@ -240,14 +240,14 @@ def write_reports(mutants: list[Mutant], out: Path, score: float | None, summary
     with (out / "report.tsv").open("w", encoding="utf-8") as f:
         f.write("id\tci\tstatus\tseconds\tcpu_seconds\tfile\tdetail\treason\n")
         for m in mutants:
-            f.write(f"{m.id}\t{'ci' if m.ci else '-'}\t{m.status}\t{m.seconds:.1f}\t"
+            f.write(f"{m.id}\t{'ci' if m.ci else '-'}\t{m.status or 'not run'}\t{m.seconds:.1f}\t"
                     f"{m.cpu:.1f}\t{m.file}\t{m.detail}\t{m.reason}\n")
     with (out / "report.md").open("w", encoding="utf-8") as f:
         f.write("# hosm mutation report\n\n" + summary + "\n\n")
         f.write("| id | status | s | file | reason | detail |\n|---|---|---|---|---|---|\n")
         for m in mutants:
             detail = m.detail.replace("|", "\\|")
-            f.write(f"| {m.id} | {m.status} | {m.seconds:.0f} | {m.file} | {m.reason} | "
+            f.write(f"| {m.id} | {m.status or 'not run'} | {m.seconds:.0f} | {m.file} | {m.reason} | "
                     f"{detail} |\n")
 
 

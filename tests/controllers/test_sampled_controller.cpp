@@ -395,7 +395,7 @@ TEST_CASE("SampledController: the law is reset on exactly the recovery_samples-t
           "[controllers][sampled_controller][fault][recovery]") {
   using C = SampledController<Eq14Like>;
   // The README and the class comment promise 8.
-  STATIC_REQUIRE(C::recovery_samples == 8);
+  REQUIRE(C::recovery_samples == 8);  // at run time, so that a changed count fails a test
   constexpr double T = 1e-3;
   constexpr double absurd = 1e308;  // finite, but −10·σ overflows: a non-finite output
   auto c = hosm::sampled(eq14_like(), T);

@@ -54,3 +54,8 @@
 #include "hosm/controllers/generalized_super_twisting.hpp"
 #include "hosm/controllers/implicit_super_twisting.hpp"
 #include "hosm/controllers/twisting.hpp"
+#include "hosm/controllers/input_gain.hpp"
+#include "hosm/controllers/widen.hpp"
+#include "hosm/core/parts.hpp"
+#include "hosm/surfaces/reference.hpp"
+#include "hosm/surfaces/linear_surface.hpp"

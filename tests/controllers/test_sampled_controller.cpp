@@ -228,7 +228,7 @@ TEST_CASE("SampledController: a burst of NaN/Inf samples holds the last applied 
   REQUIRE(tail_max < 1e-5);
 }
 
-TEST_CASE("SampledController: a non-finite channel faults the whole vector sample",
+TEST_CASE("SampledController: a non-finite channel holds that channel only",
           "[controllers][sampled_controller][fault][vector]") {
   using V = Eigen::Vector2d;
   auto c = hosm::sampled(SmoothPI<V>(1.0, 1.0), 1e-3);
@@ -238,9 +238,11 @@ TEST_CASE("SampledController: a non-finite channel faults the whole vector sampl
   const V integral = c.law().integral();
   const V bad(0.5, std::numeric_limits<double>::quiet_NaN());
   const V u1 = c.output(bad);
-  REQUIRE(u1 == u0);
+  REQUIRE(u1[1] == u0[1]);
+  REQUIRE(u1[0] != u0[0]);  // channel 0 ran: its integral has moved on since u0
   c.advance(bad, u1);
-  REQUIRE(c.law().integral() == integral);
+  REQUIRE(c.law().integral()[1] == integral[1]);
+  REQUIRE(c.law().integral()[0] != integral[0]);
   REQUIRE(c.fault_count() == 1);
 }
 
@@ -306,7 +308,7 @@ TEST_CASE("SampledController: reset reaches the law", "[controllers][sampled_con
 }
 
 TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by channel equals the "
-                   "whole-signal path bit for bit, faults included",
+                   "whole-signal path bit for bit",
                    "[controllers][sampled_controller][vector][channelwise]", float, double) {
   using S = TestType;
   using V = Eigen::Matrix<S, 4, 1>;
@@ -321,18 +323,17 @@ TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by ch
                          hosm::test::WholeSignalOnly<Comp>{hosm::paper::paper_compensation<V>()});
   STATIC_REQUIRE_FALSE(hosm::ChannelwiseLaw<decltype(terms)>);
   SampledController<decltype(terms)> whole(terms, S(1e-3), S(100));
+  // Without faults: with a faulted channel the channel-by-channel controller holds that
+  // channel only, the whole-signal one the whole sample (test_channel_faults.cpp compares
+  // the faulted case with one scalar controller per channel).
   auto sigmas = hosm::test::kernel_sigmas<S>();
-  sigmas[50][2] = std::numeric_limits<S>::quiet_NaN();   // a NaN channel
-  sigmas[80][0] = S(150);                                 // outside the plausible range
-  sigmas[81][3] = std::numeric_limits<S>::infinity();    // an infinite channel
   for (std::size_t k = 0; k < sigmas.size(); ++k) {
     CAPTURE(k);
     const V u = by_channel.output(sigmas[k]);
     REQUIRE(hosm::test::same_bits(u, whole.output(sigmas[k])));
     REQUIRE(by_channel.last_sample_faulted() == whole.last_sample_faulted());
     // A broken saturation on one sample: a non-finite applied control.
-    V applied = V(S(0.9) * u);
-    if (k == 120) applied[1] = std::numeric_limits<S>::quiet_NaN();
+    const V applied = V(S(0.9) * u);
     by_channel.advance(sigmas[k], applied);
     whole.advance(sigmas[k], applied);
     REQUIRE(hosm::test::same_bits(by_channel.held_output(), whole.held_output()));
@@ -343,6 +344,6 @@ TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by ch
     REQUIRE(hosm::test::same_bits(by_channel.law().template term<2>().observer().sigma_hat(),
                                   whole.law().template term<2>().law.observer().sigma_hat()));
   }
-  REQUIRE(by_channel.fault_count() == 4);
-  REQUIRE(whole.fault_count() == 4);
+  REQUIRE(by_channel.fault_count() == 0);
+  REQUIRE(whole.fault_count() == 0);
 }

@@ -113,18 +113,30 @@ TEST_CASE("A burst of non-finite sigma samples: output held, states frozen, faul
   CHECK(r.accuracy < band);
 }
 
-TEST_CASE("A non-finite channel of a vector sigma holds every channel", "[fault]") {
+TEST_CASE("A non-finite channel of a vector sigma holds that channel only", "[fault]") {
+  // (tests/reliability/test_channel_faults.cpp checks the healthy channels bit for bit.)
   using V = Eigen::Vector2d;
+  using Plant = hosm::SlidingVariablePlant<V>;
   constexpr std::int64_t first = 3000;
   constexpr std::int64_t last = 3300;
-  const FaultRun r = run_with_fault<V>(first, last, nan_value, /*only_channel=*/1, 10.0, 1.0);
-  CHECK(r.outputs_finite);
-  CHECK(r.held_during_fault);
-  CHECK(r.states_frozen);
-  CHECK(r.fault_flag_exact);
-  CHECK(r.counter_exact);
-  CHECK(r.faults == last - first);
-  CHECK(r.accuracy < 1e-5);
+  FaultySensor<Plant> sensor{Plant{hosm::constant_signal<V>(1.0)}, T, first, last, nan_value, 1};
+  hosm::SampledDataLoop loop{sensor, hosm::paper::eq14<V>(T), substeps};
+  bool held = true;
+  bool healthy_moved = false;
+  V u_before = V::Zero();
+  double accuracy = 0.0;
+  loop.run(10.0, [&](const auto& s) {
+    if (s.index == first - 1) u_before = s.u;
+    if (s.index >= first && s.index < last) {
+      held = held && s.u[1] == u_before[1];
+      healthy_moved = healthy_moved || s.u[0] != u_before[0];
+    }
+    if (s.time >= 9.0) accuracy = std::max(accuracy, s.sigma.cwiseAbs().maxCoeff());
+  });
+  CHECK(held);
+  CHECK(healthy_moved);
+  CHECK(loop.controller().fault_count() == last - first);
+  CHECK(accuracy < 1e-5);
 }
 
 TEST_CASE("A non-finite applied control is a fault: states untouched, the prior control held",

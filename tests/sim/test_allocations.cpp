@@ -32,6 +32,7 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/actuators/lag_cascade.hpp"
+#include "hosm/controllers/input_gain.hpp"
 #include "hosm/core/signal.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
@@ -184,7 +185,9 @@ void check_controller_updates(Ctrl c, const std::vector<V>& sigma) {
   bool outputs_finite = true;
   for (const V& uk : u) outputs_finite = outputs_finite && hosm::all_finite(uk);
   CHECK(outputs_finite);
-  CHECK(u[static_cast<std::size_t>(fault_at)] == u[static_cast<std::size_t>(fault_at - 1)]);
+  // (channel 0 faulted; the other channels keep working)
+  CHECK(hosm::channel(u[static_cast<std::size_t>(fault_at)], 0) ==
+        hosm::channel(u[static_cast<std::size_t>(fault_at - 1)], 0));
 }
 
 /// step(), step(observer) and run(tf) of `loop`, each inside a counted section.
@@ -286,4 +289,50 @@ TEMPLATE_TEST_CASE("a sampled-data loop step allocates nothing", "[allocations]"
   SECTION("eq. 19, eq. 17 actuator, RK4") {
     check_loop_steps(make_loop<V>(hosm::paper::eq19<V>(T), hosm::SecondOrderLag<V>{}, hosm::RK4{}));
   }
+}
+
+TEMPLATE_TEST_CASE("with_input_gain (scalar, diagonal, matrix b) allocates nothing", "[allocations]",
+                   float, double, Eigen::Vector4f, Eigen::Vector4d) {
+  using V = TestType;
+  using S = hosm::scalar_of<V>;
+  const std::vector<V> sigma = sigma_sequence<V>();
+  SECTION("scalar b") {
+    check_controller_updates(hosm::with_input_gain(hosm::paper::eq14<V>(S(1e-3)), S(2)), sigma);
+  }
+  if constexpr (!std::floating_point<V>) {
+    SECTION("diagonal b") {
+      check_controller_updates(
+          hosm::with_input_gain(hosm::paper::eq14<V>(S(1e-3)), hosm::constant_signal<V>(S(0.5))),
+          sigma);
+    }
+    SECTION("matrix b") {
+      using M = Eigen::Matrix<S, hosm::channels_of<V>, hosm::channels_of<V>>;
+      M b = M::Identity() * S(2);
+      b(0, 1) = S(0.5);
+      check_controller_updates(hosm::with_input_gain(hosm::paper::eq14<V>(S(1e-3)), b), sigma);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("the per-channel fault paths allocate nothing", "[allocations]", float, double,
+                   Eigen::Vector4f, Eigen::Vector4d) {
+  using V = TestType;
+  using S = hosm::scalar_of<V>;
+  auto c = hosm::paper::eq14<V>(S(1e-3), S(1), S(0.01));
+  std::vector<V> sigma(600, hosm::constant_signal<V>(S(0.1)));
+  for (std::size_t k = 100; k < 150; ++k) hosm::channel(sigma[k], 0) = std::numeric_limits<S>::quiet_NaN();
+  for (std::size_t k = 200; k < 260; ++k) hosm::channel(sigma[k], 0) = S(5);  // out of range
+  for (std::size_t k = 300; k < 330; ++k) hosm::channel(sigma[k], 0) = std::numeric_limits<S>::max();
+  std::vector<V> u(sigma.size(), hosm::zero_signal<V>());
+  int statuses = 0;
+  const Allocations a = allocations_during([&] {
+    for (std::size_t k = 0; k < sigma.size(); ++k) {
+      u[k] = c.output(sigma[k]);
+      statuses += c.status() == hosm::SampleStatus::out_of_range;
+      c.advance(sigma[k], u[k]);
+    }
+  });
+  require_none(a);
+  CHECK(statuses == 50);  // 60 samples beyond the range, the first 10 (0.01 s) held
+  CHECK(c.law_resets() == 0);
 }

@@ -4,10 +4,12 @@
 /// low-pass filter on its estimate.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
 #include <concepts>
+#include <tuple>
 #include <utility>
 
 namespace hosm {
@@ -74,6 +76,21 @@ class DisturbanceCompensation {
   [[nodiscard]] const signal_type& smooth_estimate() const noexcept { return f_smooth_; }
   [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
   [[nodiscard]] const LowPass& filter() const noexcept { return filter_; }
+
+  /// The observer and the filter, for `get<T>()` (Composite).
+  [[nodiscard]] auto parts() const noexcept { return std::tie(observer_, filter_); }
+  /// The one component of type T inside (the observer or the filter), see find_part.
+  template <class T>
+  [[nodiscard]] const T& get() const noexcept {
+    return find_part<T>(*this);
+  }
+
+  /// Plain telemetry: f̂_k and f̂_smooth,k of the last output.
+  struct Telemetry {
+    signal_type estimate;
+    signal_type smooth_estimate;
+  };
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, f_smooth_}; }
 
  private:
   Observer observer_;

@@ -2,7 +2,7 @@
 /// @file
 /// A control law made into a discrete-time controller with a sample period T: the adapter
 /// between the laws of the paper (which hold gains and states) and a sampled-data loop or a
-/// user's own real-time loop.
+/// user's own real-time loop, with its fault policy for bad measurements.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
@@ -10,13 +10,68 @@
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <utility>
 
 namespace hosm {
+
+/// What happened to one channel (or, for `SampledController::status()`, to the worst channel)
+/// at one sample.
+enum class SampleStatus : std::uint8_t {
+  ok,                ///< the law ran on σ_k; its output is u_k
+  held_nonfinite,    ///< σ_k, the law's output or the applied control was NaN/±Inf: the fault
+                     ///< policy's output, the channel's states frozen
+  held_implausible,  ///< |σ_k| beyond the plausible range ±max_abs_sigma: the same
+  law_reset,         ///< the law's states had overflowed and were reset (the policy's output)
+  out_of_range,      ///< σ_k has been beyond the plausible range for longer than
+                     ///< out_of_range_time: taken as real, the law runs on it (recovery)
+};
+
+/// "ok", "held_nonfinite", … (for logs).
+[[nodiscard]] constexpr const char* to_string(SampleStatus s) noexcept {
+  switch (s) {
+    case SampleStatus::ok: return "ok";
+    case SampleStatus::held_nonfinite: return "held_nonfinite";
+    case SampleStatus::held_implausible: return "held_implausible";
+    case SampleStatus::law_reset: return "law_reset";
+    case SampleStatus::out_of_range: return "out_of_range";
+  }
+  return "?";
+}
+
+/// True when the channel's control came from the fault policy (its states were not advanced).
+[[nodiscard]] constexpr bool is_held(SampleStatus s) noexcept {
+  return s == SampleStatus::held_nonfinite || s == SampleStatus::held_implausible ||
+         s == SampleStatus::law_reset;
+}
+
+/// The control of a channel whose sample is faulted, from the last control applied on that
+/// channel on a good sample (0 before the first): `p.faulted_output(last_applied_i, i)`.
+template <class P, class S>
+concept FaultPolicy = std::copyable<P> && requires(const P& p, S last_applied, int i) {
+  { p.faulted_output(last_applied, i) } -> std::convertible_to<S>;
+};
+
+/// Fault policy: a faulted channel holds the last control applied on it (the default).
+struct HoldLast {
+  template <std::floating_point S>
+  [[nodiscard]] constexpr S faulted_output(S last_applied, int) const noexcept {
+    return last_applied;
+  }
+};
+
+/// Fault policy: a faulted channel outputs 0 (the actuator's safe value).
+struct ZeroOutput {
+  template <std::floating_point S>
+  [[nodiscard]] constexpr S faulted_output(S, int) const noexcept {
+    return S{0};
+  }
+};
 
 /// Runs a ControlLaw once per sample period T, counting samples (t_k = k·T, never
 /// accumulated). Models Controller.
@@ -28,96 +83,130 @@ namespace hosm {
 ///   controller.advance(sigma_k, applied);  // every state to sample k+1
 /// @endcode
 ///
-/// Fault policy for bad input: when σ_k has a NaN or ±Inf channel (or one outside the
-/// optional plausible range ±max_abs_sigma), or the law's output
-/// would be non-finite, `output` returns the last control that was applied (0 before the
-/// first good sample), `advance` leaves every state of the law untouched (only the sample
-/// counter moves on), and `fault_count()` / `last_sample_faulted()` report it. A non-finite
-/// `u_applied` is treated the same way. Once σ is finite again the law resumes from the
-/// states it held.
+/// Fault policy, channel by channel. A channel i whose σ_i is NaN or ±Inf, or outside the
+/// optional plausible range ±max_abs_sigma, or whose law output would be non-finite, is
+/// faulted: its control is `policy.faulted_output(last applied u_i, i)` (`HoldLast`: the last
+/// control applied on that channel, 0 before the first good sample; `ZeroOutput`: 0; or the
+/// user's own FaultPolicy), `advance` leaves that channel's states untouched, and `status()`,
+/// `channel_status(i)`, `fault_count()`, `last_sample_faulted()` report it. The other channels
+/// keep working: the laws' channels are independent (paper, Section II). This needs a law with
+/// channel kernels (ChannelwiseLaw; a scalar signal trivially); for any other vector law a
+/// faulted channel holds the whole sample. A non-finite `u_applied_i` is a fault of channel i.
+/// Once σ_i is good again the law resumes from the states it held.
 ///
-/// States that have overflowed: a finite but absurd σ held for long (say 1e306 for
-/// thousands of samples) can drive an integral state to ±Inf, after which the law's output
-/// is non-finite for every σ. When the output is non-finite on `recovery_samples`
-/// consecutive samples whose σ was finite, the law is reset to its initial states (the
-/// sample counter and the held control are kept) and `law_resets()` counts it, so the loop
-/// recovers by itself instead of holding forever. One such sample alone (an overflow of
-/// −k·σ at σ = 1e308) is an ordinary fault and leaves the states untouched.
-template <ControlLaw Law>
+/// A σ that really left the range: when channel i has been finite but beyond ±max_abs_sigma
+/// for more than `out_of_range_time` seconds in a row, the measurement is taken as real: the
+/// law runs on it again (status `out_of_range`), so that the loop is not locked out with a
+/// held control while σ grows. Back inside the range the status is `ok` again. Default +Inf:
+/// never.
+///
+/// States that have overflowed: a finite but absurd σ held for long (say 1e306 for thousands
+/// of samples) can drive an integral state to ±Inf, after which the law's output is
+/// non-finite for every σ. When a channel's output is non-finite on `recovery_samples`
+/// consecutive samples whose σ was finite, the law is probed on that channel with σ = 0: if
+/// its output is non-finite there too, the states have overflowed and the law is reset to its
+/// initial states (status `law_reset`; the sample counter and the held control are kept;
+/// `law_resets()` counts it), so the loop recovers by itself. If the probe is finite, the
+/// states are healthy and only σ is absurd (a sensor saturated or stuck at ±DBL_MAX): nothing
+/// is reset, the channel stays held.
+template <ControlLaw Law, class Policy = HoldLast>
+  requires FaultPolicy<Policy, scalar_of<typename Law::signal_type>>
 class SampledController {
  public:
   using law_type = Law;
+  using policy_type = Policy;
   using signal_type = typename Law::signal_type;
   using scalar_type = scalar_of<signal_type>;
+  static constexpr int channels = channels_of<signal_type>;
 
   /// Consecutive samples with finite σ and non-finite output after which the law's states
-  /// are taken as overflowed and reset.
+  /// are probed for an overflow (and reset if they have overflowed).
   static constexpr std::int64_t recovery_samples = 8;
 
   /// Precondition: sample_period finite and > 0 (else std::invalid_argument).
-  /// `max_abs_sigma` is the plausible range of the measurement: a sample with any channel
-  /// |σ_i| > max_abs_sigma is a fault like a NaN (default +Inf: only non-finite σ is one).
+  /// `max_abs_sigma` is the plausible range of the measurement: a channel with |σ_i| >
+  /// max_abs_sigma is a fault like a NaN (default +Inf: only non-finite σ is one).
+  /// `out_of_range_time` ≥ 0 [s]: how long a finite σ_i may stay beyond the range before it
+  /// is taken as real (default +Inf: never).
   SampledController(Law law, scalar_type sample_period,
-                    scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity())
+                    scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity(),
+                    scalar_type out_of_range_time = std::numeric_limits<scalar_type>::infinity(),
+                    Policy policy = Policy{})
       : law_(std::move(law)),
+        policy_(std::move(policy)),
         period_(sample_period),
         max_abs_sigma_(max_abs_sigma),
         sigma_bound_(max_abs_sigma < std::numeric_limits<scalar_type>::max()
                          ? max_abs_sigma
-                         : std::numeric_limits<scalar_type>::max()) {
-    enforce(check(law_, sample_period, max_abs_sigma));
+                         : std::numeric_limits<scalar_type>::max()),
+        out_of_range_time_(out_of_range_time) {
+    enforce(check(law_, sample_period, max_abs_sigma, out_of_range_time));
+    // Samples beyond the range before recovery: ⌈time/T⌉, +Inf → never.
+    const double n = std::ceil(static_cast<double>(out_of_range_time) /
+                               static_cast<double>(sample_period) - 1e-9);
+    out_of_range_samples_ = n < 0x1p62 ? static_cast<std::int64_t>(n < 0.0 ? 0.0 : n)
+                                       : std::numeric_limits<std::int64_t>::max();
   }
 
   [[nodiscard]] static ConfigStatus check(
       const Law&, scalar_type sample_period,
-      scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity()) noexcept {
+      scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity(),
+      scalar_type out_of_range_time = std::numeric_limits<scalar_type>::infinity(),
+      const Policy& = Policy{}) noexcept {
     return config::first_error(
         config::positive("SampledController", "sample_period", sample_period),
         config::require(max_abs_sigma > scalar_type{0}, "SampledController", "max_abs_sigma",
-                        static_cast<double>(max_abs_sigma), "> 0 (+Inf for no range check)"));
+                        static_cast<double>(max_abs_sigma), "> 0 (+Inf for no range check)"),
+        config::require(out_of_range_time >= scalar_type{0}, "SampledController",
+                        "out_of_range_time", static_cast<double>(out_of_range_time),
+                        ">= 0 (+Inf: never take an out-of-range sigma as real)"));
+  }
+
+  /// The same controller settings (period, range, recovery time, policy) around another law:
+  /// how wrappers such as `with_input_gain(controller, b)` are built.
+  template <ControlLaw Other>
+  [[nodiscard]] SampledController<Other, Policy> rebind(Other law) const {
+    return SampledController<Other, Policy>(std::move(law), period_, max_abs_sigma_,
+                                            out_of_range_time_, policy_);
   }
 
   /// Phase 1: u_k from the prior state and σ_k. Never returns a non-finite value.
   [[nodiscard]] signal_type output(const signal_type& sigma) noexcept
     requires std::floating_point<signal_type>
   {
-    faulted_ = !plausible(sigma);
-    if (!faulted_) {
+    if (plausible(sigma)) {
       const signal_type u = law_output(sigma);
       if (all_finite(u)) {
-        overflowed_samples_ = 0;
+        if (abnormal_) clear_abnormal();
         return u;
       }
-      non_finite_output();
     }
-    ++faults_;
-    return held_;
+    signal_type u = held_;
+    faulted_output(sigma, u);
+    return u;
   }
   /// The same for a vector signal, written with one named result for every path so that
   /// it is built in place (NRVO) rather than copied out (a whole-signal copy per sample).
   [[nodiscard]] signal_type output(const signal_type& sigma) noexcept
     requires(!std::floating_point<signal_type>)
   {
-    faulted_ = !plausible(sigma);
-    signal_type u = faulted_ ? held_ : law_output(sigma);
-    if (!faulted_ && all_finite(u)) {
-      overflowed_samples_ = 0;
+    const bool in_range = plausible(sigma);
+    signal_type u = in_range ? law_output(sigma) : held_;
+    if (in_range && all_finite(u)) {
+      if (abnormal_) clear_abnormal();
       return u;
     }
-    if (!faulted_) {
-      non_finite_output();
-      u = held_;
-    }
-    ++faults_;
+    faulted_output(sigma, u);
     return u;
   }
 
-  /// Phase 2: advance every state with σ_k and the control really applied at sample k.
+  /// Phase 2: advance every state with σ_k and the control really applied at sample k
+  /// (the channels faulted at `output` stay frozen).
   void advance(const signal_type& sigma, const signal_type& u_applied) noexcept {
-    if (!faulted_ && plausible(sigma) && all_finite(u_applied)) {
+    if (!sample_abnormal_ && plausible(sigma) && all_finite(u_applied)) {
       advance_law_and_hold(sigma, u_applied);
-    } else if (!faulted_) {
-      ++faults_;
+    } else {
+      faulted_advance(sigma, u_applied);
     }
     faulted_ = false;
     ++index_;
@@ -129,40 +218,71 @@ class SampledController {
     index_ = 0;
     held_ = zero_signal<signal_type>();
     faults_ = 0;
-    faulted_ = false;
-    overflowed_samples_ = 0;
     law_resets_ = 0;
+    faulted_ = false;
+    clear_abnormal();
   }
 
   [[nodiscard]] scalar_type sample_period() const noexcept { return period_; }
   [[nodiscard]] scalar_type max_abs_sigma() const noexcept { return max_abs_sigma_; }
+  [[nodiscard]] scalar_type out_of_range_time() const noexcept { return out_of_range_time_; }
+  [[nodiscard]] const Policy& policy() const noexcept { return policy_; }
   [[nodiscard]] std::int64_t sample_index() const noexcept { return index_; }
   /// t_k = k·T of the sample about to be (or being) processed.
   [[nodiscard]] scalar_type time() const noexcept {
     return static_cast<scalar_type>(index_) * period_;
   }
-  /// Samples whose σ, output or applied control was non-finite since construction/reset.
+  /// Samples with a faulted channel (σ, output or applied control) since construction/reset.
   [[nodiscard]] std::int64_t fault_count() const noexcept { return faults_; }
   /// True between an `output` that hit a fault and the `advance` that follows it.
   [[nodiscard]] bool last_sample_faulted() const noexcept { return faulted_; }
   /// Times the law was reset because its states had overflowed (see the class comment).
   [[nodiscard]] std::int64_t law_resets() const noexcept { return law_resets_; }
-  /// The last control applied on a good sample (what a faulted sample holds).
+  /// The last control applied on a good sample, channel by channel (what HoldLast holds).
   [[nodiscard]] const signal_type& held_output() const noexcept { return held_; }
+  /// The status of channel i at the last sample. Precondition: 0 ≤ i < channels.
+  [[nodiscard]] SampleStatus channel_status(int i) const noexcept {
+    return status_[static_cast<std::size_t>(i)];
+  }
+  /// The worst status over the channels at the last sample (law_reset > held_nonfinite >
+  /// held_implausible > out_of_range > ok).
+  [[nodiscard]] SampleStatus status() const noexcept {
+    SampleStatus worst = SampleStatus::ok;
+    for (const SampleStatus s : status_)
+      if (rank(s) > rank(worst)) worst = s;
+    return worst;
+  }
 
-  /// The law, read-only: its states for traces and plots.
+  /// The law, read-only: its states for traces and plots (`law().get<T>()`, `law().term<I>()`).
   [[nodiscard]] const Law& law() const noexcept { return law_; }
 
+  /// A plain snapshot of the controller's own telemetry.
+  struct Telemetry {
+    std::int64_t sample_index;
+    scalar_type time;
+    SampleStatus status;
+    std::int64_t fault_count;
+    std::int64_t law_resets;
+    signal_type held_output;
+  };
+  [[nodiscard]] Telemetry telemetry() const noexcept {
+    return {index_, time(), status(), faults_, law_resets_, held_};
+  }
+
  private:
-  /// The law's output was non-finite on a finite σ: a fault, and after recovery_samples
-  /// of them in a row, the law's states are taken as overflowed and reset.
-  void non_finite_output() noexcept {
-    faulted_ = true;
-    if (++overflowed_samples_ >= recovery_samples) {
-      law_.reset();
-      overflowed_samples_ = 0;
-      ++law_resets_;
+  using status_array = std::array<SampleStatus, static_cast<std::size_t>(channels)>;
+  using count_array = std::array<std::int64_t, static_cast<std::size_t>(channels)>;
+  static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
+
+  static constexpr int rank(SampleStatus s) noexcept {
+    switch (s) {
+      case SampleStatus::ok: return 0;
+      case SampleStatus::out_of_range: return 1;
+      case SampleStatus::held_implausible: return 2;
+      case SampleStatus::held_nonfinite: return 3;
+      case SampleStatus::law_reset: return 4;
     }
+    return 0;
   }
 
   /// A vector law with channel kernels (ChannelwiseLaw) is run channel by channel straight
@@ -172,6 +292,8 @@ class SampledController {
       ChannelwiseLaw<Law> && !std::floating_point<signal_type>;
   /// ... and lane_width channels at a time when the law's kernels run on SIMD lanes.
   static constexpr bool by_lanes = by_channel && LaneLaw<Law>;
+  /// Faults are handled channel by channel (else a faulted channel holds the whole sample).
+  static constexpr bool per_channel = by_channel || std::floating_point<signal_type>;
 
   [[nodiscard]] signal_type law_output(const signal_type& sigma) {
     if constexpr (by_channel) {
@@ -192,6 +314,18 @@ class SampledController {
     return u;
   }
 
+  /// Channel i of the law's output on σ_i (the scalar kernel: bit for bit the lane result).
+  [[nodiscard]] scalar_type channel_output(scalar_type sigma_i, int i) {
+    if constexpr (by_channel) {
+      return law_.output_channel(Sample<scalar_type>{index_, time(), sigma_i, period_}, i);
+    } else if constexpr (std::floating_point<signal_type>) {
+      return law_.output(current_sample(sigma_i));
+    } else {
+      // No channel kernel: the whole law on σ_i in every channel (only the overflow probe).
+      return channel(law_.output(current_sample(constant_signal<signal_type>(sigma_i))), i);
+    }
+  }
+
   /// The law's advance, and u_applied becomes the held control (channel by channel, in
   /// the same pass, for a ChannelwiseLaw on a vector signal).
   void advance_law_and_hold(const signal_type& sigma, const signal_type& u_applied) {
@@ -208,6 +342,145 @@ class SampledController {
     }
   }
 
+  /// The status of channel i from σ_i alone (before the law runs), counting how long a finite
+  /// σ_i has been beyond the range.
+  [[nodiscard]] SampleStatus classify(scalar_type sigma_i, int i) noexcept {
+    const scalar_type a = std::fabs(sigma_i);
+    if (!(a <= std::numeric_limits<scalar_type>::max())) return SampleStatus::held_nonfinite;
+    if (a <= sigma_bound_) {
+      out_of_range_run_[at(i)] = 0;
+      return SampleStatus::ok;
+    }
+    if (out_of_range_run_[at(i)] < out_of_range_samples_) {
+      ++out_of_range_run_[at(i)];
+      return SampleStatus::held_implausible;
+    }
+    return SampleStatus::out_of_range;
+  }
+
+  /// Channel i's output was non-finite on a finite σ_i: a fault, and after recovery_samples
+  /// of them in a row the law is probed with σ_i = 0; only states that give a non-finite
+  /// output there too (overflowed) are reset.
+  [[nodiscard]] SampleStatus non_finite_output(int i) noexcept {
+    if (++overflow_run_[at(i)] < recovery_samples) return SampleStatus::held_nonfinite;
+    overflow_run_[at(i)] = 0;
+    if (std::isfinite(channel_output(scalar_type{0}, i))) return SampleStatus::held_nonfinite;
+    law_.reset();
+    overflow_run_.fill(0);
+    ++law_resets_;
+    return SampleStatus::law_reset;
+  }
+
+  /// The slow path of `output`: statuses channel by channel, the law's output on the usable
+  /// channels, the policy's output on the others. `u` holds the fast path's result.
+  void faulted_output(const signal_type& sigma, signal_type& u) noexcept {
+    abnormal_ = true;
+    bool reset = false;
+    if constexpr (per_channel) {
+      for (int i = 0; i < channels; ++i) {
+        SampleStatus st = classify(channel(sigma, i), i);
+        if (!is_held(st)) {
+          const scalar_type u_i = channel_output(channel(sigma, i), i);
+          channel(u, i) = u_i;
+          if (std::isfinite(u_i)) {
+            overflow_run_[at(i)] = 0;
+          } else {
+            st = non_finite_output(i);
+            reset = reset || st == SampleStatus::law_reset;
+          }
+        }
+        status_[at(i)] = st;
+      }
+    } else {
+      bool usable = true;
+      for (int i = 0; i < channels; ++i) {
+        status_[at(i)] = classify(channel(sigma, i), i);
+        usable = usable && !is_held(status_[at(i)]);
+      }
+      if (usable) {
+        u = law_.output(current_sample(sigma));
+        for (int i = 0; i < channels; ++i) {
+          if (std::isfinite(channel(u, i))) {
+            overflow_run_[at(i)] = 0;
+          } else {
+            status_[at(i)] = non_finite_output(i);
+            reset = reset || status_[at(i)] == SampleStatus::law_reset;
+          }
+        }
+      }
+      // One faulted channel holds them all: the others take the same status.
+      const SampleStatus worst = status();
+      if (is_held(worst))
+        for (SampleStatus& s : status_)
+          if (!is_held(s)) s = worst;
+    }
+    if (reset) {
+      // The law was reset mid-sample: nothing advances, every channel takes the policy.
+      for (SampleStatus& s : status_)
+        if (!is_held(s)) s = SampleStatus::held_nonfinite;
+    }
+    bool any_held = false;
+    for (int i = 0; i < channels; ++i) {
+      if (is_held(status_[at(i)])) {
+        channel(u, i) = static_cast<scalar_type>(policy_.faulted_output(channel(held_, i), i));
+        any_held = true;
+      }
+    }
+    sample_abnormal_ = true;
+    faulted_ = any_held;
+    if (any_held) ++faults_;
+  }
+
+  /// The slow path of `advance`: only the channels that were usable at `output` and whose
+  /// applied control is finite advance.
+  void faulted_advance(const signal_type& sigma, const signal_type& u_applied) noexcept {
+    if (!sample_abnormal_) {
+      // σ or u_applied went bad between output and advance: classify as output would have.
+      abnormal_ = true;
+      sample_abnormal_ = true;
+      for (int i = 0; i < channels; ++i) {
+        const scalar_type a = std::fabs(channel(sigma, i));
+        status_[at(i)] = a <= std::numeric_limits<scalar_type>::max()
+                             ? (a <= sigma_bound_ ? SampleStatus::ok : SampleStatus::held_implausible)
+                             : SampleStatus::held_nonfinite;
+      }
+    }
+    bool newly_faulted = false;
+    for (int i = 0; i < channels; ++i) {
+      if (!is_held(status_[at(i)]) && !std::isfinite(channel(u_applied, i))) {
+        status_[at(i)] = SampleStatus::held_nonfinite;
+        newly_faulted = true;
+      }
+    }
+    if (newly_faulted && !faulted_) ++faults_;
+    if constexpr (by_channel) {
+      const scalar_type t = time();
+      for (int i = 0; i < channels; ++i) {
+        if (is_held(status_[at(i)])) continue;
+        const scalar_type u_i = channel(u_applied, i);
+        law_.advance_channel(Sample<scalar_type>{index_, t, channel(sigma, i), period_}, u_i, i);
+        channel(held_, i) = u_i;
+      }
+    } else {
+      bool usable = true;
+      for (const SampleStatus s : status_) usable = usable && !is_held(s);
+      if (usable) {
+        law_.advance(current_sample(sigma), u_applied);
+        held_ = u_applied;
+      }
+    }
+    sample_abnormal_ = false;
+  }
+
+  /// Every channel back to ok (after a good sample following faults).
+  void clear_abnormal() noexcept {
+    status_.fill(SampleStatus::ok);
+    overflow_run_.fill(0);
+    out_of_range_run_.fill(0);
+    abnormal_ = false;
+    sample_abnormal_ = false;
+  }
+
   /// σ finite on every channel and within ±max_abs_sigma: one comparison of the largest
   /// |σ_i| (a vectorised, NaN-propagating reduction for a vector), since x ≤ sigma_bound_
   /// (≤ the largest finite value) is false for NaN and ±Inf as well.
@@ -215,20 +488,28 @@ class SampledController {
     return max_abs_channel(sigma) <= sigma_bound_;
   }
 
-  [[nodiscard]] Sample<signal_type> current_sample(const signal_type& sigma) const noexcept {
-    return Sample<signal_type>{index_, time(), sigma, period_};
+  template <class V>
+  [[nodiscard]] Sample<V> current_sample(const V& sigma) const noexcept {
+    return Sample<V>{index_, time(), sigma, period_};
   }
 
   Law law_;
+  Policy policy_;
   scalar_type period_;
   scalar_type max_abs_sigma_;
   scalar_type sigma_bound_;
+  scalar_type out_of_range_time_;
+  std::int64_t out_of_range_samples_ = 0;
   std::int64_t index_ = 0;
   signal_type held_ = zero_signal<signal_type>();
   std::int64_t faults_ = 0;
-  std::int64_t overflowed_samples_ = 0;
   std::int64_t law_resets_ = 0;
+  status_array status_{};
+  count_array overflow_run_{};
+  count_array out_of_range_run_{};
   bool faulted_ = false;
+  bool abnormal_ = false;         ///< some status or run counter is not at rest
+  bool sample_abnormal_ = false;  ///< this sample took the slow path (between output and advance)
 };
 
 /// `sampled(law, T)`: the controller that runs `law` every T seconds.
@@ -237,11 +518,26 @@ template <ControlLaw Law>
   return SampledController<Law>(std::move(law), T);
 }
 
-/// `sampled(law, T, max_abs_sigma)`: the same, with a plausible range for σ.
+/// `sampled(law, T, max_abs_sigma[, out_of_range_time])`: the same, with a plausible range
+/// for σ (and the time after which a σ beyond it is taken as real).
 template <ControlLaw Law>
-[[nodiscard]] SampledController<Law> sampled(Law law, scalar_of<typename Law::signal_type> T,
-                                             scalar_of<typename Law::signal_type> max_abs_sigma) {
-  return SampledController<Law>(std::move(law), T, max_abs_sigma);
+[[nodiscard]] SampledController<Law> sampled(
+    Law law, scalar_of<typename Law::signal_type> T,
+    scalar_of<typename Law::signal_type> max_abs_sigma,
+    scalar_of<typename Law::signal_type> out_of_range_time =
+        std::numeric_limits<scalar_of<typename Law::signal_type>>::infinity()) {
+  return SampledController<Law>(std::move(law), T, max_abs_sigma, out_of_range_time);
+}
+
+/// `sampled<Policy>(law, T, max_abs_sigma, out_of_range_time, policy)`: with a fault policy.
+template <class Policy, ControlLaw Law>
+  requires FaultPolicy<Policy, scalar_of<typename Law::signal_type>>
+[[nodiscard]] SampledController<Law, Policy> sampled(
+    Law law, scalar_of<typename Law::signal_type> T,
+    scalar_of<typename Law::signal_type> max_abs_sigma,
+    scalar_of<typename Law::signal_type> out_of_range_time, Policy policy) {
+  return SampledController<Law, Policy>(std::move(law), T, max_abs_sigma, out_of_range_time,
+                                        std::move(policy));
 }
 
 }  // namespace hosm

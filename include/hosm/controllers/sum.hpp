@@ -4,6 +4,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/lanes.hpp"
+#include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -103,6 +104,18 @@ class LawSum {
     return std::get<I>(terms_);
   }
   [[nodiscard]] const std::tuple<First, Rest...>& terms() const noexcept { return terms_; }
+
+  /// The one component of type T anywhere inside the sum (a term, or a part of a term such
+  /// as the observer of DisturbanceCompensation): `law.get<SuperTwistingObserver<double>>()`.
+  /// A compile error when T occurs nowhere or more than once (use `term<I>()` then).
+  template <class T>
+  [[nodiscard]] const T& get() const noexcept {
+    return find_part<T>(*this);
+  }
+  /// The terms, for `get<T>()` (Composite).
+  [[nodiscard]] auto parts() const noexcept {
+    return std::apply([](const auto&... t) { return std::tie(t...); }, terms_);
+  }
 
  private:
   /// The fused pass over the channels (one named result: built in place).

@@ -90,6 +90,15 @@ class SuperTwistingObserver {
   /// w = ∫sign(e)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+
+  /// Plain telemetry: f̂, σ̂, e = σ − σ̂ (of the last estimate) and w = ∫sign(e)dτ.
+  struct Telemetry {
+    V estimate;
+    V sigma_hat;
+    V error;
+    V integral;
+  };
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, sigma_hat_, error_, w_}; }
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
  private:

@@ -14,6 +14,8 @@
 #include "hosm/filters/filter_cascade.hpp"
 #include "hosm/observers/super_twisting_observer.hpp"
 
+#include <limits>
+
 namespace hosm::paper {
 
 /// −f̂_smooth with the observer of eq. (15) (ρ1 = 3, ρ0 = 4) and the cascade of eq. (16).
@@ -56,18 +58,29 @@ using Eq18Law = decltype(eq18_law<V>());
 template <Signal V>
 using Eq19Law = decltype(eq19_law<V>());
 
-/// The controllers, at sample period T (the paper's T = 10⁻³ s).
+/// The controllers, at sample period T (the paper's T = 10⁻³ s), with an optional plausible
+/// range ±max_abs_sigma for σ and the time after which a σ beyond it is taken as real
+/// (SampledController; defaults +Inf: only a non-finite σ is a fault, as in the paper's runs).
 template <Signal V>
-[[nodiscard]] SampledController<Eq14Law<V>> eq14(scalar_of<V> T = scalar_of<V>(1e-3)) {
-  return {eq14_law<V>(), T};
+[[nodiscard]] SampledController<Eq14Law<V>> eq14(
+    scalar_of<V> T = scalar_of<V>(1e-3),
+    scalar_of<V> max_abs_sigma = std::numeric_limits<scalar_of<V>>::infinity(),
+    scalar_of<V> out_of_range_time = std::numeric_limits<scalar_of<V>>::infinity()) {
+  return {eq14_law<V>(), T, max_abs_sigma, out_of_range_time};
 }
 template <Signal V>
-[[nodiscard]] SampledController<Eq18Law<V>> eq18(scalar_of<V> T = scalar_of<V>(1e-3)) {
-  return {eq18_law<V>(), T};
+[[nodiscard]] SampledController<Eq18Law<V>> eq18(
+    scalar_of<V> T = scalar_of<V>(1e-3),
+    scalar_of<V> max_abs_sigma = std::numeric_limits<scalar_of<V>>::infinity(),
+    scalar_of<V> out_of_range_time = std::numeric_limits<scalar_of<V>>::infinity()) {
+  return {eq18_law<V>(), T, max_abs_sigma, out_of_range_time};
 }
 template <Signal V>
-[[nodiscard]] SampledController<Eq19Law<V>> eq19(scalar_of<V> T = scalar_of<V>(1e-3)) {
-  return {eq19_law<V>(), T};
+[[nodiscard]] SampledController<Eq19Law<V>> eq19(
+    scalar_of<V> T = scalar_of<V>(1e-3),
+    scalar_of<V> max_abs_sigma = std::numeric_limits<scalar_of<V>>::infinity(),
+    scalar_of<V> out_of_range_time = std::numeric_limits<scalar_of<V>>::infinity()) {
+  return {eq19_law<V>(), T, max_abs_sigma, out_of_range_time};
 }
 
 /// The same controllers without exceptions (for `-fno-exceptions` builds, or to report a bad

@@ -190,4 +190,24 @@ class SampledDataLoop {
   std::int64_t k_ = 0;
 };
 
+/// `make_loop<Integ>(plant, controller, actuator, substeps)`: the loop with every other
+/// template argument deduced, e.g. `hosm::make_loop<hosm::RK4>(plant, controller,
+/// hosm::SecondOrderLag<double>{}, 100)`. Precondition: substeps ≥ 1.
+template <class Integ = Euler, Plant P, Controller C, Actuator A>
+  requires Integrator<Integ>
+[[nodiscard]] SampledDataLoop<P, C, A, Integ> make_loop(P plant, C controller, A actuator,
+                                                        int substeps) {
+  return SampledDataLoop<P, C, A, Integ>(std::move(plant), std::move(controller),
+                                         std::move(actuator), substeps);
+}
+
+/// `make_loop<Integ>(plant, controller, substeps)`: the same with the ideal actuator.
+template <class Integ = Euler, Plant P, Controller C>
+  requires Integrator<Integ>
+[[nodiscard]] SampledDataLoop<P, C, IdealActuator<typename C::signal_type>, Integ> make_loop(
+    P plant, C controller, int substeps) {
+  return SampledDataLoop<P, C, IdealActuator<typename C::signal_type>, Integ>(
+      std::move(plant), std::move(controller), substeps);
+}
+
 }  // namespace hosm

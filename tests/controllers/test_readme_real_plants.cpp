@@ -1,0 +1,47 @@
+// The README's "Real plants" example, compiled and run (it must stay correct).
+#include <hosm/hosm.hpp>
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+using namespace hosm;
+
+struct DcMotor {  // full state (θ, ω) as the measured output
+  using scalar_type = double;
+  using state_type = Eigen::Vector2d;
+  using input_type = double;  // τ
+  using output_type = Eigen::Vector2d;
+  double J = 0.5, b_f = 0.2;
+  state_type initial_state() const { return state_type::Zero(); }
+  state_type derivative(double t, const state_type& x, double tau) const {
+    return state_type(x[1], (-b_f * x[1] + tau + 0.5 * std::sin(2 * t)) / J);
+  }
+  output_type output(double, const state_type& x) const { return x; }
+};
+}  // namespace
+
+TEST_CASE("README: the DC motor with input gain, full state, RK4 and logging", "[readme]") {
+  auto plant = with_surface(DcMotor{}, LinearSurface<double, 2>({5.0}), SineReference<double>{});
+  auto controller = with_input_gain(paper::eq14<double>(1e-3), 1.0 / 0.5);
+  auto loop = make_loop<RK4>(plant, controller, IdealActuator<double>{}, 100);
+
+  std::FILE* log = std::tmpfile();
+  REQUIRE(log != nullptr);
+  int lines = 0;
+  double tracking = 0.0;
+  loop.run(10.0, [&](const auto& s) {
+    const auto& observer = loop.controller().law().get<SuperTwistingObserver<double>>();
+    std::fprintf(log, "%g,%g,%g,%g,%s\n", s.time, s.sigma, s.u, observer.estimate(),
+                 to_string(s.controller.status()));
+    ++lines;
+    if (s.time >= 5.0) tracking = std::max(tracking, std::abs(s.plant_state[0] - std::sin(s.time)));
+  });
+  std::fclose(log);
+  CHECK(lines == 10000);
+  CHECK(tracking < 0.05);
+  CHECK(loop.controller().fault_count() == 0);
+}

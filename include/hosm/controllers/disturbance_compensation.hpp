@@ -5,10 +5,12 @@
 /// Equations: `docs/equations.md#eq-11`, `docs/equations.md#order-of-operations`.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
 #include <concepts>
+#include <tuple>
 #include <utility>
 
 namespace hosm {
@@ -83,6 +85,21 @@ class DisturbanceCompensation {
   [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
   /// The low-pass filter.
   [[nodiscard]] const LowPass& filter() const noexcept { return filter_; }
+
+  /// The observer and the filter, for `get<T>()` (Composite).
+  [[nodiscard]] auto parts() const noexcept { return std::tie(observer_, filter_); }
+  /// The one component of type T inside (the observer or the filter), see find_part.
+  template <class T>
+  [[nodiscard]] const T& get() const noexcept {
+    return find_part<T>(*this);
+  }
+
+  /// Plain telemetry: f̂_k and f̂_smooth,k of the last output.
+  struct Telemetry {
+    signal_type estimate;
+    signal_type smooth_estimate;
+  };
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, f_smooth_}; }
 
  private:
   Observer observer_;

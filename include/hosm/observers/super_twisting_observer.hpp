@@ -101,6 +101,16 @@ class SuperTwistingObserver {
   [[nodiscard]] const V& integral() const noexcept { return w_; }
   /// ρ1, the gain on sig(e)^½.
   [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+
+  /// Plain telemetry: f̂, σ̂, e = σ − σ̂ (of the last estimate) and w = ∫sign(e)dτ.
+  struct Telemetry {
+    V estimate;  ///< f̂
+    V sigma_hat;  ///< σ̂
+    V error;  ///< e = σ − σ̂
+    V integral;  ///< w = ∫sign(e)dτ
+  };
+  /// The telemetry of the last estimate.
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, sigma_hat_, error_, w_}; }
   /// ρ0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 

@@ -2,6 +2,7 @@
 /// @file
 /// Input gain: a law written for dσ/dt = f + v (the paper's plant, eq. 1 with b = 1) driving a
 /// plant dσ/dt = a + b·u + f whose nominal input gain b (and, optionally, drift a) is known.
+/// Equations: `docs/equations.md#input-gain`.
 
 #include "hosm/controllers/sampled_controller.hpp"
 #include "hosm/core/concepts.hpp"

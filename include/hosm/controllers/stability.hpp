@@ -9,6 +9,7 @@
 /// σ_{k+1} = (1 − k·T)·σ_k, stable only for |1 − k·T| < 1, i.e. k·T < 2 (for k·T ≥ 1 it
 /// already overshoots every sample: a warning too). Terms without a known discrete-time
 /// condition report nothing.
+/// Equations: `docs/equations.md#linear-term-stability`.
 
 #include "hosm/controllers/deadband.hpp"
 #include "hosm/controllers/linear.hpp"

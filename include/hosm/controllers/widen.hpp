@@ -4,6 +4,7 @@
 /// is the law `Linear<Eigen::Vector3d>{10.0} + SmoothPI<Eigen::Vector3d>{0.05, 5.0}`, the
 /// scalar term widened to the vector's channels with the same gains on every channel
 /// (the paper's m decoupled channels, Section II).
+/// Equations: `docs/equations.md#eq-1` (every law acts on each channel independently).
 
 #include "hosm/controllers/linear.hpp"
 #include "hosm/controllers/smooth_pi.hpp"

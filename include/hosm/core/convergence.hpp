@@ -12,6 +12,7 @@
 /// same calibration as the predicted accuracy); without a rule (`ConvergenceRule{}`, the
 /// default) nothing is counted and `converged()` is false, the measure is still reported.
 /// Allocation-free; with a rule, the cost is one comparison per channel and sample.
+/// Equations: `docs/equations.md#convergence-monitors`.
 
 #include "hosm/core/lanes.hpp"
 #include "hosm/core/signal.hpp"

@@ -8,6 +8,7 @@
 /// refuses to compile under it. `-ffast-math -fno-finite-math-only` compiles: the NaN policy
 /// holds there (tests/fastmath/), but results are no longer bit-identical between builds or
 /// between vector and scalar channels (reassociation, contraction, signed zeros).
+/// Infrastructure, no equation (the fault policy it protects: `docs/equations.md#order-of-operations`).
 
 #if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
 #error "hosm: compiled with -ffinite-math-only (implied by -ffast-math and -Ofast), which removes the NaN/Inf checks of hosm's fault policy; add -fno-finite-math-only after it (see hosm/core/ieee.hpp)"

@@ -6,6 +6,7 @@
 /// sub-components with `parts()`, a tuple of const references. `find_part<T>(x)` walks that
 /// tree at compile time and returns the one component of type T; it is a compile error when
 /// T occurs nowhere or more than once (then reach it by position, `term<I>()`).
+/// Infrastructure, no equation.
 
 #include <concepts>
 #include <cstddef>

@@ -2,6 +2,7 @@
 /// @file
 /// What a user states about the plant dσ/dt = f(σ, t) + b·u before choosing gains, and the
 /// published conditions a designed gain is checked against.
+/// Equations: `docs/equations.md#gain-design`, `docs/equations.md#calibrated-bands`.
 
 #include "hosm/core/config_error.hpp"
 

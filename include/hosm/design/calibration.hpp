@@ -15,6 +15,7 @@
 /// design/components.hpp and design/controllers.hpp are part of the calibration: change one
 /// and the constants must be measured again.) The family has no actuator (μ = 0) and runs in
 /// double: the bands are not calibrated for μ > 0, nor for float's rounding.
+/// Equations: `docs/equations.md#calibrated-bands`.
 
 #include <array>
 #include <limits>

@@ -12,6 +12,7 @@
 /// hosm chooses α = 2·C and λ = 1.1·√(4·C·(α + C)/(α − C)) = 1.1·√(12·C), i.e. 100 % margin
 /// on α and 21 % on λ². (Levant's own simulation choice α = 1.1·C, λ = 1.5·√C does not meet
 /// the sufficient condition on λ; the paper's observer ρ1 = 3, ρ0 = 4 meets it for C ≤ 1.)
+/// Equations: `docs/equations.md#levant-1998-condition`, `docs/equations.md#design-observer-filter`.
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/convergence.hpp"

@@ -3,6 +3,7 @@
 /// Whole controllers from stated bounds: the paper's smooth law with disturbance compensation
 /// (the eq. 14 structure), super-twisting (eq. 6, with eq. 19's linear term) and twisting on
 /// du/dt, each with its conditions and predicted accuracy; and ready SampledControllers.
+/// Equations: `docs/equations.md#design-controllers`.
 
 #include "hosm/controllers/disturbance_compensation.hpp"
 #include "hosm/controllers/linear.hpp"

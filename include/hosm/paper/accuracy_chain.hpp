@@ -20,6 +20,7 @@
 /// With exact compensation the loop is dσ/dt = −10σ − u_PI + ε: ε is all the PI loop sees.
 ///
 /// This is offline tooling: it allocates and may throw.
+/// Equations: `docs/equations.md#accuracy-chain`.
 
 #include "hosm/analysis/accuracy_order.hpp"
 #include "hosm/analysis/steady_state.hpp"

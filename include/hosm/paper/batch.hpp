@@ -2,7 +2,7 @@
 /// @file
 /// Batches of independent closed loops of the paper's Section VII: one run per row of a
 /// parameter table (gains, disturbance parameters, σ(0), T, run length, measurement-noise seed),
-/// each measured with the measures of paper-spec "Measures" (hosm::paper::measure), spread over
+/// each measured with the measures of docs/equations.md#measures (hosm::paper::measure), spread over
 /// std::threads. Behind `hosm.simulate_batch` (python/) and bench/batch_reference.cpp.
 ///
 /// A row with every column at its default (batch_layout(s).defaults) is exactly the paper's
@@ -14,6 +14,7 @@
 /// Offline tooling like scenarios.hpp: a run allocates its trace once before its loop, the
 /// measures allocate, and bad parameters throw std::invalid_argument naming the row, the
 /// parameter and its value.
+/// Equations: `docs/equations.md#scenarios`, `docs/equations.md#measures`.
 
 #include "hosm/paper/scenarios.hpp"
 

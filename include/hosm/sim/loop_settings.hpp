@@ -22,6 +22,7 @@
 ///                      (about an hour at ~30 ns per sub-step).
 /// These assume time in seconds and states of order 1; a plant scaled otherwise should be
 /// rescaled rather than pushed against them.
+/// Equations: `docs/equations.md#loop-settings`.
 
 #include "hosm/core/config_error.hpp"
 

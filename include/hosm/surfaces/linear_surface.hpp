@@ -13,6 +13,7 @@
 /// `SurfacePlant` (a plant whose measured output is the full derivative vector of y, with σ as
 /// the measurement the controller sees) and `OutputFeedback` (a law that gets only y_k and
 /// estimates ė, …, e^(r−1) with a LevantDifferentiator).
+/// Equations: `docs/equations.md#linear-surface`.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"

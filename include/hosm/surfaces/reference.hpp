@@ -2,6 +2,7 @@
 /// @file
 /// References for tracking: y_ref(t) and its derivatives, as a sliding surface needs them
 /// (e = y − y_ref, σ built from e, ė, …, e^(r−1); LinearSurface).
+/// Equations: `docs/equations.md#tracking-reference`.
 
 #include <array>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// @file
 /// Batches of independent closed loops of the paper's Section VII: one run per row of a
 /// parameter table (gains, disturbance parameters, σ(0), T, run length, measurement-noise seed),
-/// each measured with the measures of docs/equations.md#measures (hosm::paper::measure), spread over
+/// each measured with the measures of `docs/equations.md#measures` (hosm::paper::measure), spread over
 /// std::threads. Behind `hosm.simulate_batch` (python/) and bench/batch_reference.cpp.
 ///
 /// A row with every column at its default (batch_layout(s).defaults) is exactly the paper's
@@ -48,6 +48,7 @@ struct DisturbanceFamily {
   double phase = 0.0;   ///< its phase [rad]
   double offset = 0.0;  ///< constant part c
 
+  /// The five parameters finite (the error names the first that is not).
   [[nodiscard]] ConfigStatus check() const noexcept {
     return config::first_error(config::finite("DisturbanceFamily", "a", a),
                                config::finite("DisturbanceFamily", "b", b),
@@ -56,6 +57,7 @@ struct DisturbanceFamily {
                                config::finite("DisturbanceFamily", "offset", offset));
   }
 
+  /// f(σ, t) at time t [s], channel by channel; PaperDisturbance for the defaults.
   template <Signal V>
   [[nodiscard]] V operator()(const V& sigma, scalar_of<V> t) const noexcept {
     using S = scalar_of<V>;
@@ -71,15 +73,43 @@ struct DisturbanceFamily {
 /// The gains of eq. (14) (defaults: the paper's): u = −k·σ − α1·sig(σ)^½ − α0·∫sig(σ)^⅓dτ
 /// − f̂_smooth, with the observer (15) gains ρ1, ρ0 and the paper's filter (16).
 struct Eq14Gains {
+  /** @var hosm::paper::Eq14Gains::k
+      Rate of the linear term −k·σ [1/s] (the paper: 10). */
+  /** @var hosm::paper::Eq14Gains::alpha1
+      α1, gain of sig(σ)^½ in the smooth term (eq. 7; the paper: 0.05). */
+  /** @var hosm::paper::Eq14Gains::alpha0
+      α0, gain of the integral of sig(σ)^⅓ (eq. 7; the paper: 5). */
+  /** @var hosm::paper::Eq14Gains::obs_rho1
+      ρ1 of the observer (eq. 15; the paper: 3). */
+  /** @var hosm::paper::Eq14Gains::obs_rho0
+      ρ0 of the observer, above sup|df/dt| (eq. 15; the paper: 4). */
   double k = 10.0, alpha1 = 0.05, alpha0 = 5.0, obs_rho1 = 3.0, obs_rho0 = 4.0;
 };
 /// The gains of eq. (18): eq. (14)'s form with the deadband on the smooth term.
 struct Eq18Gains {
+  /** @var hosm::paper::Eq18Gains::k
+      Rate of the linear term −k·σ [1/s] (the paper: 10). */
+  /** @var hosm::paper::Eq18Gains::alpha1
+      α1 of the deadbanded smooth term (eq. 18; the paper: 0.01). */
+  /** @var hosm::paper::Eq18Gains::alpha0
+      α0 of the deadbanded smooth term (eq. 18; the paper: 1). */
+  /** @var hosm::paper::Eq18Gains::deadband
+      Half-width δ of the hard deadband on the σ the smooth term sees (the paper: 2.5·10⁻⁶). */
+  /** @var hosm::paper::Eq18Gains::obs_rho1
+      ρ1 of the observer (eq. 15; the paper: 3). */
+  /** @var hosm::paper::Eq18Gains::obs_rho0
+      ρ0 of the observer (eq. 15; the paper: 4). */
   double k = 10.0, alpha1 = 0.01, alpha0 = 1.0, deadband = 2.5e-6, obs_rho1 = 3.0,
          obs_rho0 = 4.0;
 };
 /// The gains of eq. (19): u = −k·σ − ρ1·sig(σ)^½ − ρ0·∫sign(σ)dτ.
 struct Eq19Gains {
+  /** @var hosm::paper::Eq19Gains::k
+      Rate of the linear term −k·σ [1/s] (the paper: 10). */
+  /** @var hosm::paper::Eq19Gains::rho1
+      ρ1, gain of sig(σ)^½ (eq. 19; the paper: 1.05). */
+  /** @var hosm::paper::Eq19Gains::rho0
+      ρ0, gain of the integral of sign(σ) (eq. 19; the paper: 1.4). */
   double k = 10.0, rho1 = 1.05, rho0 = 1.4;
 };
 
@@ -110,33 +140,45 @@ template <Controller C>
   requires std::floating_point<typename C::signal_type>
 class NoisyMeasurement {
  public:
+  /// The wrapped controller's law type.
   using law_type = typename C::law_type;
+  /// The scalar σ type (a floating-point type).
   using signal_type = typename C::signal_type;
+  /// Same as signal_type.
   using scalar_type = typename C::scalar_type;
 
+  /// Wraps `controller`; `amplitude` ≥ 0 is the noise bound (std::invalid_argument otherwise), `seed` starts the noise sequence.
   NoisyMeasurement(C controller, scalar_type amplitude, std::uint64_t seed)
       : controller_(std::move(controller)), amplitude_(amplitude), seed_(seed), state_(seed) {
     enforce(check(controller_, amplitude, seed));
   }
+  /// amplitude finite and ≥ 0 (the error names it "noise").
   [[nodiscard]] static ConfigStatus check(const C&, scalar_type amplitude,
                                           std::uint64_t = 0) noexcept {
     return config::non_negative("NoisyMeasurement", "noise", amplitude);
   }
 
+  /// Draws n_k, and returns the wrapped controller's output for σ_k + n_k.
   [[nodiscard]] signal_type output(const signal_type& sigma) {
     measured_ = sigma + amplitude_ * draw();
     return controller_.output(measured_);
   }
+  /// Advances the wrapped controller with the same noisy σ_k + n_k that output saw (the `sigma` argument is ignored).
   void advance(const signal_type&, const signal_type& u_applied) {
     controller_.advance(measured_, u_applied);
   }
+  /// Resets the wrapped controller and restarts the noise sequence from the seed.
   void reset() {
     controller_.reset();
     state_ = seed_;
   }
+  /// The wrapped controller's sample period T [s].
   [[nodiscard]] scalar_type sample_period() const noexcept { return controller_.sample_period(); }
+  /// The wrapped controller's sample index k.
   [[nodiscard]] std::int64_t sample_index() const noexcept { return controller_.sample_index(); }
+  /// The wrapped controller's law (for the paper's measures).
   [[nodiscard]] const law_type& law() const noexcept { return controller_.law(); }
+  /// The wrapped controller.
   [[nodiscard]] const C& controller() const noexcept { return controller_; }
 
  private:
@@ -160,7 +202,9 @@ class NoisyMeasurement {
 /// The columns of a batch's parameter table for one scenario, and their defaults (the
 /// paper's values; "tf" the scenario's run length).
 struct BatchLayout {
+  /// The column names, in table order.
   std::span<const std::string_view> names;
+  /// Each column's default, the paper's value (the same order as names).
   std::span<const double> defaults;
 
   /// The index of column `name`, or names.size().
@@ -172,9 +216,13 @@ struct BatchLayout {
 /// The measures of one batch run (the metrics.csv columns); NaN where not defined (no
 /// observer) or where the run failed (a non-finite σ, see `ok`).
 struct BatchMetrics {
+  /// Steady-state accuracy, max |σ| over the second half (`docs/equations.md#steady-state`).
   double max_abs_sigma;
+  /// Fraction of u̇'s spectral energy above 50 Hz over the second half (`docs/equations.md#chattering`).
   double hf_fraction;
+  /// Mean |u̇[k+1] − u̇[k]| over the second half (`docs/equations.md#chattering`).
   double mean_abs_dudot_change;
+  /// max |f − f̂_smooth| over the second half (`docs/equations.md#estimation-error`); NaN without an observer.
   double max_abs_estimation_error;
 };
 
@@ -185,8 +233,10 @@ inline constexpr std::array<std::string_view, 4> batch_metric_names{
 namespace detail {
 
 // Columns every scenario has: the run settings, the disturbance family, the noise.
+/// The names of the columns every scenario has (run settings, disturbance family, noise).
 #define HOSM_BATCH_COMMON "T", "tf", "sigma0", "f_a", "f_b", "f_omega", "f_phase", "f_offset", \
                           "noise", "seed"
+/// The defaults of those columns, with the run length `tf` [s] of the scenario.
 #define HOSM_BATCH_COMMON_DEFAULTS(tf) 1e-3, tf, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0
 
 inline constexpr std::array<std::string_view, 15> smooth_columns{

@@ -28,12 +28,19 @@ namespace hosm::design {
 ///    and max(L2, L0/1 s²) (design_L1, design_L2), so that they acquire f within about 1 s.
 /// NaN means "not stated".
 struct Bounds {
+  /// L0 ≥ sup|f|, the size of the disturbance; NaN: not stated.
   double L0 = std::numeric_limits<double>::quiet_NaN();
+  /// L1 ≥ sup|df/dt| near the sliding set (required by every design).
   double L1 = std::numeric_limits<double>::quiet_NaN();
+  /// L2 ≥ sup|d²f/dt²| (required by filter_cascade and smooth_controller).
   double L2 = std::numeric_limits<double>::quiet_NaN();
+  /// Sample period T [s].
   double T = std::numeric_limits<double>::quiet_NaN();
+  /// Time constant μ [s] of the actuator (μ·s + 1)⁻² (eq. 17); 0: no actuator.
   double mu = 0.0;
+  /// Smallest input gain b the controller may see (> 0).
   double b_min = 1.0;
+  /// Largest input gain b the controller may see (≥ b_min).
   double b_max = 1.0;
 
   /// L1 / b_min: the bound on the derivative of what the observer estimates. With u_applied
@@ -63,7 +70,9 @@ struct Bounds {
 
 /// Which bounds a design needs.
 struct Needs {
+  /// The design needs L1.
   bool L1 = true;
+  /// The design needs L2 (the filter cascade and the smooth controller do).
   bool L2 = false;
 };
 
@@ -92,6 +101,7 @@ struct Condition {
   bool strict = true;       ///< '>' (else '>='); '<' when `upper`
   bool upper = false;       ///< the condition is value < bound (an upper limit on a gain)
 
+  /// Whether the condition is met: value > bound (value ≥ bound when not strict), or value < bound for an upper limit.
   [[nodiscard]] bool holds() const noexcept {
     if (upper) return value < bound;
     return strict ? value > bound : value >= bound;
@@ -107,12 +117,18 @@ struct Condition {
 /// A predicted band c·L·T^r with its calibration: c was measured on the plant family of
 /// tests/design/test_calibration.cpp (design/calibration.hpp says how, and the coverage).
 struct Band {
+  /// The calibrated constant c (design/calibration.hpp).
   double c = 0.0;
+  /// The bound L the band scales with, from the stated bounds (e.g. C + C2).
   double L = 0.0;
+  /// The power r of T (2 for |σ|, 1 for the filter stages, n + 1 for a differentiator of order n).
   double r = 2.0;
+  /// Sample period T [s].
   double T = 0.0;
+  /// Where c comes from (the calibration sweep, its seed and case count).
   const char* calibration = "";
 
+  /// The band c·L·T^r.
   [[nodiscard]] double value() const noexcept { return c * L * std::pow(T, r); }
 };
 

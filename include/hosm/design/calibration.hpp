@@ -56,6 +56,7 @@ inline constexpr std::array<double, 8> differentiator_innovation = {
 /// some cases: its constant is the 99th percentile rounded up, `twisting_coverage`. The
 /// coverage on fresh cases is what the property test measures (README "Choosing gains").
 inline constexpr double calibrated_coverage = 1.0;
+/// Fraction of the sweep's cases twisting_sigma covers (the 99th percentile rounded up: 298 of 300).
 inline constexpr double twisting_coverage = 0.993;  // ≥ 298 of 300: p99 = 244 ≤ 250
 /// Number of cases of the calibration sweep.
 inline constexpr int calibrated_cases = 300;

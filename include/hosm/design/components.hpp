@@ -33,17 +33,22 @@
 
 namespace hosm::design {
 
+/// Source of the super-twisting convergence condition α > C, λ² ≥ 4C(α + C)/(α − C).
 inline constexpr const char* levant_1998 =
     "Levant 1998, Robust exact differentiation via sliding mode technique, Automatica 34(3)";
+/// Source of the differentiator's L-scaling of the gains, k_i = λ_{n−i}·L^{(i+1)/(n+1)}.
 inline constexpr const char* levant_2003 =
     "Levant 2003, Higher-order sliding modes, differentiation and output-feedback control, "
     "Int. J. Control 76(9-10)";
+/// Source of the differentiator's λ table (levant_lambdas).
 inline constexpr const char* levant_2018 =
     "Levant 2018, Sliding-mode-based differentiation and filtering, IEEE Trans. Automatic "
     "Control";
+/// Source of the observer condition ρ0 > sup|df/dt| (the paper, eqs. 12–13).
 inline constexpr const char* shtessel_2003_eq12 =
     "Shtessel, Shkolnikov & Brown 2003, eqs. 12-13: f_hat reaches f in finite time for |df/dt| "
     "bounded below rho0";
+/// Source of the filter conditions (the paper, eq. 16).
 inline constexpr const char* shtessel_2003_eq16 =
     "Shtessel, Shkolnikov & Brown 2003, eq. 16: each stage is a finite-time super-twisting "
     "filter; it tracks its input while the input's second derivative stays below its "
@@ -88,12 +93,16 @@ template <class D>
 /// = max(L1, L0/1 s)/b_min ≥ that bound: ρ0 = 2·C and ρ1 = 1.1·√(12·C). The monitor band is
 /// |e| ≤ observer_error·(C + C2)·T², C2 = Bounds::design_L2() (C alone without L2).
 struct ObserverDesign {
+  /// ρ1 = 1.1·√(12·C), the gain of sig(σ − σ̂)^½.
   double rho1 = 0.0;
+  /// ρ0 = 2·C, the gain of the integral of sign(σ − σ̂).
   double rho0 = 0.0;
   double C = 0.0;  ///< the perturbation bound designed for, Bounds::design_L1()
+  /// ρ0 > L1/b_min and Levant's condition on ρ1, with their margins.
   std::array<Condition, 2> conditions{};
   /// The expected band of |σ − σ̂| after convergence (the monitor's tolerance).
   Band error_band{};
+  /// The monitor's rule: tolerance error_band.value(), hold 50 ms of samples (at least 10).
   ConvergenceRule<double> rule{};
 
   /// The observer with these gains and its convergence rule.
@@ -106,6 +115,7 @@ struct ObserverDesign {
   }
 };
 
+/// The observer design for `b` (needs L1, T), or the ConfigStatus naming the bad bound.
 [[nodiscard]] inline Result<ObserverDesign> try_observer(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
   ObserverDesign d;
@@ -146,19 +156,30 @@ struct ObserverDesign {
 /// design gives λ0 = 7.2 there. Monitor bands: |f̂ − z3| ≤ filter_stage_error·(C + C2)·T and
 /// |J| ≤ filter_manifold·(C + C2)·T, C = Bounds::design_L1().
 struct FilterDesign {
+  /// Stage 1 λ1 = 1.1·√(12·C2), the gain of sig(f̂ − z3)^½.
   double lambda1 = 0.0;
+  /// Stage 1 λ0 = 2·C2, the gain of the integral of sign(f̂ − z3).
   double lambda0 = 0.0;
+  /// Stage 2 manifold gain c of J = (z3 − z1) + c·∫sig(z3 − z1)^⅔dτ (the paper's 0.2).
   double manifold_gain = 0.2;
+  /// Stage 2 k1 = 1.1·√(12·C_J), the gain of sig(J)^½.
   double k1 = 0.0;
+  /// Stage 2 k2 = 2·C_J, the gain of sign(J).
   double k2 = 0.0;
   double C2 = 0.0;  ///< Bounds::design_L2()
   double CJ = 0.0;  ///< C2 + (2/3)·c²
+  /// The five conditions (λ0, λ1, c, k2, k1) with their margins.
   std::array<Condition, 5> conditions{};
+  /// The expected band of stage 1's |f̂ − z3| after convergence (r = 1).
   Band stage_error_band{};
+  /// The expected band of stage 2's |J| after convergence (r = 1).
   Band manifold_band{};
+  /// Stage 1's monitor rule (tolerance stage_error_band.value()).
   ConvergenceRule<double> stage_rule{};
+  /// Stage 2's monitor rule (tolerance manifold_band.value()).
   ConvergenceRule<double> manifold_rule{};
 
+  /// The cascade type of eq. (16) for signal V: super-twisting filter, then manifold filter.
   template <Signal V>
   using cascade_type = FilterCascade<SuperTwistingFilter<V>, NonlinearManifoldFilter<V>>;
 
@@ -176,6 +197,7 @@ struct FilterDesign {
   }
 };
 
+/// The filter cascade design for `b` (needs L1, L2, T), or the ConfigStatus naming the bad bound.
 [[nodiscard]] inline Result<FilterDesign> try_filter_cascade(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = true}); !s.ok()) return s;
   FilterDesign d;
@@ -205,6 +227,7 @@ struct FilterDesign {
   d.manifold_rule = {d.manifold_band.value(), detail::hold_samples(b.T)};
   return d;
 }
+/// The same, throwing std::invalid_argument naming the bad bound.
 [[nodiscard]] inline FilterDesign filter_cascade(const Bounds& b) {
   return detail::enforced(try_filter_cascade(b));
 }
@@ -216,13 +239,19 @@ struct FilterDesign {
 /// differentiator_innovation[n]·L·T^{n+1} (the sampled differentiator's accuracy order on z0,
 /// Levant 2003 / Livne & Levant 2014), for the orders calibrated (n ≤ 3); otherwise no band.
 struct DifferentiatorDesign {
+  /// Order n of the differentiator (1 … 7).
   int n = 0;
+  /// The stated L ≥ sup|f^{(n+1)}|.
   double L = 0.0;
+  /// Sample period T [s] of the monitor band; NaN: no band.
   double T = 0.0;
   std::array<double, 8> lambdas{};  ///< λ_0 … λ_n
   std::array<double, 8> gains{};    ///< k_0 … k_n
+  /// L ≥ sup|f^{(n+1)}|, the user's statement the λ rely on (not checkable here).
   std::array<Condition, 1> conditions{};
+  /// The expected band of |z0 − f| (r = n + 1), for n ≤ 3 and T given; else empty.
   Band innovation_band{};
+  /// The monitor's rule (no rule when there is no band).
   ConvergenceRule<double> rule{};
 
   /// The differentiator of order N = n with these gains and the rule.
@@ -235,6 +264,7 @@ struct DifferentiatorDesign {
   }
 };
 
+/// The differentiator design of order `n` for `L` (and the monitor band at sample period `T`), or the ConfigStatus naming the bad parameter.
 [[nodiscard]] inline Result<DifferentiatorDesign> try_differentiator(
     int n, double L, double T = std::numeric_limits<double>::quiet_NaN()) {
   constexpr const char* who = "design::differentiator";
@@ -274,6 +304,7 @@ struct DifferentiatorDesign {
   }
   return d;
 }
+/// The same, throwing std::invalid_argument naming the bad parameter.
 [[nodiscard]] inline DifferentiatorDesign differentiator(
     int n, double L, double T = std::numeric_limits<double>::quiet_NaN()) {
   return detail::enforced(try_differentiator(n, L, T));

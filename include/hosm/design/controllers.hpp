@@ -21,12 +21,16 @@
 
 namespace hosm::design {
 
+/// Source of the smooth law's condition α0, α1 > 0 (the paper's Theorem, `docs/equations.md#theorem`).
 inline constexpr const char* shtessel_2003_theorem =
     "Shtessel, Shkolnikov & Brown 2003, Theorem (Section V): alpha0, alpha1 > 0";
+/// Source of the linear term's limit k·b·T < 2 (`docs/equations.md#linear-term-stability`).
 inline constexpr const char* sampled_linear_term =
     "ZOH-sampled -k*sigma: sigma_{k+1} = (1 - k*b*T)*sigma_k is stable for k*b*T < 2";
+/// Source of the linear term's limit with the actuator of eq. (17), k·b·μ < 2.
 inline constexpr const char* lagged_linear_term =
     "Routh on k*b/(s*(mu*s + 1)^2) (the actuator of eq. 17): stable for k*b*mu < 2";
+/// Source of the twisting conditions and of super-twisting's ρ0 > L1/b_min.
 inline constexpr const char* levant_1993 =
     "Levant 1993, Sliding order and sliding accuracy in sliding mode control, Int. J. Control "
     "58(6)";
@@ -78,16 +82,26 @@ using SuperTwistingLaw = LawSum<Linear<V>, SuperTwisting<V>>;
 /// predicted_max_abs_sigma = smooth_sigma·L·T², the calibrated band of max |σ|
 /// over the second half of a run that starts at |σ(0)| ≤ 5 and lasts ≥ 8 s (calibration.hpp).
 struct SmoothControllerDesign {
+  /// Rate k [1/s] of the linear term, linear_gain(bounds).
   double k = 0.0;
+  /// α1 = 2·√(C + C2), the gain of sig(σ)^½.
   double alpha1 = 0.0;
+  /// α0 = α1, the gain of the integral of sig(σ)^⅓.
   double alpha0 = 0.0;
+  /// The observer of eq. (12), observer(bounds).
   ObserverDesign observer{};
+  /// The filter cascade of eq. (16), filter_cascade(bounds).
   FilterDesign filter{};
+  /// The conditions on k (k·b_max·T < 2, k·b_max·μ < 2) and on α1, α0 (> 0).
   std::array<Condition, 4> conditions{};
+  /// The calibrated band of max |σ|, smooth_sigma·(C + C2)·T².
   Band sigma_band{};
+  /// sigma_band.value().
   double predicted_max_abs_sigma = 0.0;
+  /// Sample period T [s].
   double T = 0.0;
 
+  /// The law with these gains and every monitor's rule, for signal V (sample it at T).
   template <Signal V>
   [[nodiscard]] SmoothLaw<V> make_law() const {
     using S = scalar_of<V>;
@@ -98,6 +112,7 @@ struct SmoothControllerDesign {
   }
 };
 
+/// The smooth controller design for `b` (needs L1, L2, T), or the ConfigStatus naming the bad bound.
 [[nodiscard]] inline Result<SmoothControllerDesign> try_smooth_controller(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = true}); !s.ok()) return s;
   SmoothControllerDesign d;
@@ -115,6 +130,7 @@ struct SmoothControllerDesign {
   d.predicted_max_abs_sigma = d.sigma_band.value();
   return d;
 }
+/// The same, throwing std::invalid_argument naming the bad bound.
 [[nodiscard]] inline SmoothControllerDesign smooth_controller(const Bounds& b) {
   return detail::enforced(try_smooth_controller(b));
 }
@@ -130,14 +146,22 @@ struct SmoothControllerDesign {
 /// condition on ρ0 for L1 = 1 but not the one on ρ1; its −10σ term carries it.)
 /// predicted_max_abs_sigma = super_twisting_sigma·L1/b_min·T² (calibration.hpp).
 struct SuperTwistingDesign {
+  /// Rate k [1/s] of the linear term, linear_gain(bounds).
   double k = 0.0;
+  /// ρ1 = 1.1·√ of Levant's bound at b_min, the gain of sig(σ)^½.
   double rho1 = 0.0;
+  /// ρ0 = max(2·L1, L1 + L0/1 s)/b_min, the gain of the integral of sign(σ).
   double rho0 = 0.0;
+  /// The conditions on k, ρ0 and ρ1, with their margins.
   std::array<Condition, 4> conditions{};
+  /// The calibrated band of max |σ|, super_twisting_sigma·(L1/b_min)·T².
   Band sigma_band{};
+  /// sigma_band.value().
   double predicted_max_abs_sigma = 0.0;
+  /// Sample period T [s].
   double T = 0.0;
 
+  /// The law −k·σ + super-twisting with these gains, for signal V (sample it at T).
   template <Signal V>
   [[nodiscard]] SuperTwistingLaw<V> make_law() const {
     using S = scalar_of<V>;
@@ -146,6 +170,7 @@ struct SuperTwistingDesign {
   }
 };
 
+/// The super-twisting design for `b` (needs L1, T), or the ConfigStatus naming the bad bound.
 [[nodiscard]] inline Result<SuperTwistingDesign> try_super_twisting(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
   SuperTwistingDesign d;
@@ -167,6 +192,7 @@ struct SuperTwistingDesign {
   d.predicted_max_abs_sigma = d.sigma_band.value();
   return d;
 }
+/// The same, throwing std::invalid_argument naming the bad bound.
 [[nodiscard]] inline SuperTwistingDesign super_twisting(const Bounds& b) {
   return detail::enforced(try_super_twisting(b));
 }
@@ -179,14 +205,22 @@ struct SuperTwistingDesign {
 /// Levant's first-order differentiator with L = C + K_M·(r1 + r2) ≥ sup|d²σ/dt²|.
 /// predicted_max_abs_sigma = twisting_sigma·L1/b_min·T² (calibration.hpp).
 struct TwistingDesign {
+  /// r1, the gain of sign(σ).
   double r1 = 0.0;
+  /// r2 < r1, the gain of sign(dσ/dt).
   double r2 = 0.0;
+  /// The first-order differentiator that estimates dσ/dt, designed for L = L1 + b_max·(r1 + r2).
   DifferentiatorDesign differentiator{};
+  /// Levant 1993's three conditions on r1, r2, with their margins.
   std::array<Condition, 3> conditions{};
+  /// The calibrated band of max |σ|, twisting_sigma·(L1/b_min)·T² (99th percentile).
   Band sigma_band{};
+  /// sigma_band.value().
   double predicted_max_abs_sigma = 0.0;
+  /// Sample period T [s].
   double T = 0.0;
 
+  /// The law Integrated<Twisting> with these gains and the differentiator, for signal V.
   template <Signal V>
   [[nodiscard]] Integrated<Twisting<V>> make_law() const {
     using S = scalar_of<V>;
@@ -195,6 +229,7 @@ struct TwistingDesign {
   }
 };
 
+/// The twisting design for `b` (needs L1, T), or the ConfigStatus naming the bad bound.
 [[nodiscard]] inline Result<TwistingDesign> try_twisting(const Bounds& b) {
   if (const ConfigStatus s = check(b, {.L1 = true, .L2 = false}); !s.ok()) return s;
   TwistingDesign d;
@@ -216,6 +251,7 @@ struct TwistingDesign {
   d.predicted_max_abs_sigma = d.sigma_band.value();
   return d;
 }
+/// The same, throwing std::invalid_argument naming the bad bound.
 [[nodiscard]] inline TwistingDesign twisting(const Bounds& b) {
   return detail::enforced(try_twisting(b));
 }

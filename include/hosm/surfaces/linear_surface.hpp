@@ -48,8 +48,11 @@ template <std::floating_point S, int R>
   requires(R >= 1 && R <= 8)
 class LinearSurface {
  public:
+  /// The floating-point type of σ, the coefficients and the errors.
   using scalar_type = S;
+  /// The relative degree r of the tracked output (the length of {e, …, e^(r−1)}).
   static constexpr int relative_degree = R;
+  /// c_0 … c_{r−2} (or r − 1 poles, for from_poles).
   using coefficient_array = std::array<S, static_cast<std::size_t>(R - 1)>;
   /// {e, ė, …, e^(r−1)} (or the same derivatives of y, or of y_ref).
   using derivative_array = std::array<S, static_cast<std::size_t>(R)>;
@@ -152,6 +155,7 @@ class LinearSurface {
 
   /// c_j. Precondition: 0 ≤ j < r − 1.
   [[nodiscard]] S coefficient(int j) const noexcept { return c_[at(j)]; }
+  /// c_0 … c_{r−2}, c_0 first.
   [[nodiscard]] const coefficient_array& coefficients() const noexcept { return c_; }
 
  private:
@@ -169,17 +173,26 @@ template <Plant P, class Ref>
                                       P::output_type::RowsAtCompileTime, 1>>
 class SurfacePlant {
  public:
+  /// The wrapped plant's scalar type.
   using scalar_type = typename P::scalar_type;
+  /// The wrapped plant's state (integrated unchanged).
   using state_type = typename P::state_type;
+  /// The wrapped plant's input u.
   using input_type = typename P::input_type;
+  /// The measured output: σ, a scalar.
   using output_type = scalar_type;
+  /// r, the length of the plant's output vector {y, ẏ, …, y^(r−1)}.
   static constexpr int relative_degree = P::output_type::RowsAtCompileTime;
+  /// The surface σ is built with.
   using surface_type = LinearSurface<scalar_type, relative_degree>;
 
+  /// Wraps `plant`; σ(t) = surface(y(t) − y_ref(t)) with y_ref from `reference`.
   SurfacePlant(P plant, surface_type surface, Ref reference)
       : plant_(std::move(plant)), surface_(std::move(surface)), ref_(std::move(reference)) {}
 
+  /// The wrapped plant's initial state.
   [[nodiscard]] state_type initial_state() const { return plant_.initial_state(); }
+  /// The wrapped plant's dx/dt at (t, x) under input u (the surface does not change the dynamics).
   [[nodiscard]] state_type derivative(scalar_type t, const state_type& x,
                                       const input_type& u) const {
     return plant_.derivative(t, x, u);
@@ -196,8 +209,11 @@ class SurfacePlant {
     for (std::size_t j = 0; j < y.size(); ++j) y[j] -= yr[j];
     return y;
   }
+  /// The wrapped plant.
   [[nodiscard]] const P& plant() const noexcept { return plant_; }
+  /// The sliding surface.
   [[nodiscard]] const surface_type& surface() const noexcept { return surface_; }
+  /// The reference y_ref.
   [[nodiscard]] const Ref& reference() const noexcept { return ref_; }
 
  private:
@@ -235,11 +251,16 @@ template <ControlLaw Law, int R, class Ref, class Sampling = HomogeneousDiscrete
            Reference<Ref, typename Law::signal_type, R>)
 class OutputFeedback {
  public:
+  /// The law's scalar signal type (the measured y and the control u).
   using signal_type = typename Law::signal_type;
+  /// Same as signal_type.
   using scalar_type = signal_type;
+  /// The surface σ̂ is built with.
   using surface_type = LinearSurface<scalar_type, R>;
+  /// The Levant differentiator of order r − 1 that estimates ẏ, …, y^(r−1) from y_k.
   using differentiator_type = LevantDifferentiator<scalar_type, R - 1, Sampling>;
 
+  /// The law `law` on σ̂ of `surface`, with `differentiator` fed y_k and the reference `reference`.
   OutputFeedback(surface_type surface, differentiator_type differentiator, Ref reference, Law law)
       : surface_(std::move(surface)),
         diff_(std::move(differentiator)),
@@ -254,26 +275,34 @@ class OutputFeedback {
     return surface_.sigma(s.time, y, ref_);
   }
 
+  /// The law's output for σ̂_k (surface_value) instead of y_k.
   [[nodiscard]] scalar_type output(const Sample<scalar_type>& s) {
     return law_.output(on_surface(s));
   }
+  /// Advances the law with σ̂_k and u_applied, then the differentiator with y_k over the period T.
   void advance(const Sample<scalar_type>& s, const scalar_type& u_applied) {
     law_.advance(on_surface(s), u_applied);
     diff_.advance(s.sigma, s.period);
   }
+  /// Resets the law and the differentiator.
   void reset() {
     law_.reset();
     diff_.reset();
   }
 
+  /// The sliding surface.
   [[nodiscard]] const surface_type& surface() const noexcept { return surface_; }
+  /// The differentiator (its estimates ẏ, …, y^(r−1)).
   [[nodiscard]] const differentiator_type& differentiator() const noexcept { return diff_; }
   /// The differentiator, to `initialize(y_0)` it before the first sample.
   [[nodiscard]] differentiator_type& differentiator() noexcept { return diff_; }
+  /// The reference y_ref.
   [[nodiscard]] const Ref& reference() const noexcept { return ref_; }
+  /// The wrapped law (for its telemetry).
   [[nodiscard]] const Law& law() const noexcept { return law_; }
   /// The law and the differentiator, for `get<T>()` (Composite).
   [[nodiscard]] auto parts() const noexcept { return std::tie(law_, diff_); }
+  /// The one component of type T inside (the law, a part of it, or the differentiator), see find_part.
   template <class T>
   [[nodiscard]] const T& get() const noexcept {
     return find_part<T>(*this);

@@ -19,7 +19,9 @@ concept Reference = std::floating_point<S> && requires(const Ref& r, S t) {
 /// y_ref = value, every derivative 0 (regulation to a set point).
 template <std::floating_point S>
 struct ConstantReference {
+  /// The set point y_ref.
   S value{0};
+  /// {value, 0, …, 0}: y_ref and its first N − 1 derivatives at any t.
   template <int N>
   [[nodiscard]] std::array<S, N> derivatives(S) const noexcept {
     std::array<S, N> d{};
@@ -31,10 +33,15 @@ struct ConstantReference {
 /// y_ref = offset + amplitude·sin(ω·t + phase); y_ref^(j) = amplitude·ω^j·sin(ω·t + phase + j·π/2).
 template <std::floating_point S>
 struct SineReference {
+  /// Amplitude A of the sine.
   S amplitude{1};
+  /// Angular frequency ω [rad/s].
   S omega{1};
+  /// Phase φ [rad].
   S phase{0};
+  /// Constant offset added to y_ref (not to its derivatives).
   S offset{0};
+  /// {y_ref(t), ẏ_ref(t), …, y_ref^(N−1)(t)} at time t [s].
   template <int N>
   [[nodiscard]] std::array<S, N> derivatives(S t) const noexcept {
     const S s = std::sin(omega * t + phase);

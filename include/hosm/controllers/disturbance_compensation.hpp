@@ -96,9 +96,12 @@ class DisturbanceCompensation {
 
   /// Plain telemetry: f̂_k and f̂_smooth,k of the last output.
   struct Telemetry {
+    /// f̂_k, the observer's estimate (eq. 12).
     signal_type estimate;
+    /// f̂_smooth,k, the filter's output (eq. 13); the term outputs −f̂_smooth,k.
     signal_type smooth_estimate;
   };
+  /// The snapshot at the last output.
   [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, f_smooth_}; }
 
  private:

@@ -25,6 +25,7 @@ namespace hosm {
 
 /// No known drift: â = 0.
 struct NoDrift {
+  /// â_k = 0 at every sample.
   template <Signal V>
   [[nodiscard]] constexpr V operator()(const Sample<V>&) const noexcept {
     return zero_signal<V>();
@@ -73,10 +74,15 @@ template <ControlLaw Law, class Gain, class Drift = NoDrift>
   requires InputGainFor<Gain, typename Law::signal_type>
 class InputGain {
  public:
+  /// The law's signal (σ, and u in input units).
   using signal_type = typename Law::signal_type;
+  /// The floating-point type of signal_type's channels.
   using scalar_type = scalar_of<signal_type>;
+  /// The wrapped law, written for dσ/dt = f + v.
   using law_type = Law;
+  /// The form of b: scalar, vector (diagonal) or m×m matrix.
   using gain_type = Gain;
+  /// The known-drift functor â(sample).
   using drift_type = Drift;
 
   /// Precondition: b invertible (else std::invalid_argument naming b; see `check`).
@@ -126,6 +132,7 @@ class InputGain {
     law_.advance(s, signal_type(apply(b_, u_applied) + drift_(s)));
   }
 
+  /// Resets the wrapped law and the stored virtual control.
   void reset() {
     law_.reset();
     virtual_ = zero_signal<signal_type>();
@@ -142,16 +149,21 @@ class InputGain {
   [[nodiscard]] signal_type to_input(const signal_type& v) const noexcept {
     return apply(b_inv_, v);
   }
+  /// The nominal input gain b.
   [[nodiscard]] const Gain& gain() const noexcept { return b_; }
+  /// b⁻¹, computed once at construction.
   [[nodiscard]] const Gain& inverse_gain() const noexcept { return b_inv_; }
+  /// The known-drift functor â.
   [[nodiscard]] const Drift& drift() const noexcept { return drift_; }
   /// The wrapped law (for its telemetry).
   [[nodiscard]] const Law& law() const noexcept { return law_; }
 
   /// Telemetry: the last virtual control.
   struct Telemetry {
+    /// The law's virtual control v_k of the last output.
     signal_type virtual_control;
   };
+  /// The snapshot at the last output.
   [[nodiscard]] Telemetry telemetry() const noexcept { return {virtual_}; }
 
   /// The wrapped law, for `get<T>()` (Composite).

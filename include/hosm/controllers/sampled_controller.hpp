@@ -61,6 +61,7 @@ concept FaultPolicy = std::copyable<P> && requires(const P& p, S last_applied, i
 
 /// Fault policy: a faulted channel holds the last control applied on it (the default).
 struct HoldLast {
+  /// The last control applied on channel i, unchanged.
   template <std::floating_point S>
   [[nodiscard]] constexpr S faulted_output(S last_applied, int) const noexcept {
     return last_applied;
@@ -69,6 +70,7 @@ struct HoldLast {
 
 /// Fault policy: a faulted channel outputs 0 (the actuator's safe value).
 struct ZeroOutput {
+  /// 0 on every faulted channel.
   template <std::floating_point S>
   [[nodiscard]] constexpr S faulted_output(S, int) const noexcept {
     return S{0};
@@ -118,10 +120,15 @@ template <ControlLaw Law, class Policy = HoldLast>
   requires FaultPolicy<Policy, scalar_of<typename Law::signal_type>>
 class SampledController {
  public:
+  /// The control law run at each sample.
   using law_type = Law;
+  /// The fault policy (HoldLast, ZeroOutput or a FaultPolicy of one's own).
   using policy_type = Policy;
+  /// The law's signal: σ and u (a scalar or a fixed-size vector).
   using signal_type = typename Law::signal_type;
+  /// The floating-point type of signal_type's channels.
   using scalar_type = scalar_of<signal_type>;
+  /// Number of channels m of signal_type (1 for a scalar).
   static constexpr int channels = channels_of<signal_type>;
 
   /// Consecutive samples with finite σ and non-finite output after which the law's states
@@ -153,6 +160,7 @@ class SampledController {
                                        : std::numeric_limits<std::int64_t>::max();
   }
 
+  /// sample_period finite and > 0, max_abs_sigma > 0, out_of_range_time ≥ 0; the error names the first that is not.
   [[nodiscard]] static ConfigStatus check(
       const Law&, scalar_type sample_period,
       scalar_type max_abs_sigma = std::numeric_limits<scalar_type>::infinity(),
@@ -228,10 +236,15 @@ class SampledController {
     clear_abnormal();
   }
 
+  /// The sample period T [s].
   [[nodiscard]] scalar_type sample_period() const noexcept { return period_; }
+  /// The plausible range of |σ_i| (+Inf: no range check).
   [[nodiscard]] scalar_type max_abs_sigma() const noexcept { return max_abs_sigma_; }
+  /// How long [s] a finite σ_i may stay beyond the range before it is taken as real.
   [[nodiscard]] scalar_type out_of_range_time() const noexcept { return out_of_range_time_; }
+  /// The fault policy.
   [[nodiscard]] const Policy& policy() const noexcept { return policy_; }
+  /// The index k of the sample about to be (or being) processed.
   [[nodiscard]] std::int64_t sample_index() const noexcept { return index_; }
   /// t_k = k·T of the sample about to be (or being) processed.
   [[nodiscard]] scalar_type time() const noexcept {
@@ -263,13 +276,20 @@ class SampledController {
 
   /// A plain snapshot of the controller's own telemetry.
   struct Telemetry {
+    /// k, as sample_index().
     std::int64_t sample_index;
+    /// t_k = k·T [s], as time().
     scalar_type time;
+    /// The worst channel status at the last sample, as status().
     SampleStatus status;
+    /// Samples with a faulted channel, as fault_count().
     std::int64_t fault_count;
+    /// Resets of the law after an overflow, as law_resets().
     std::int64_t law_resets;
+    /// The last control applied on a good sample, per channel, as held_output().
     signal_type held_output;
   };
+  /// The snapshot for the current sample.
   [[nodiscard]] Telemetry telemetry() const noexcept {
     return {index_, time(), status(), faults_, law_resets_, held_};
   }

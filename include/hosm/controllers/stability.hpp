@@ -26,7 +26,9 @@ namespace hosm {
 
 /// What check_stability found: one sentence per finding, empty when nothing was found.
 struct StabilityReport {
+  /// One sentence per finding, with the gain, T and the condition it breaks.
   std::vector<std::string> warnings;
+  /// No finding: every term with a known discrete-time condition meets it.
   [[nodiscard]] bool stable() const noexcept { return warnings.empty(); }
 };
 

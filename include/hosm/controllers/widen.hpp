@@ -24,21 +24,27 @@ namespace hosm {
 template <Signal W, class Law>
 struct Widening;
 
+/// Linear{k} widened: the same rate k on every channel of W.
 template <Signal W, std::floating_point S>
   requires std::same_as<scalar_of<W>, S>
 struct Widening<W, Linear<S>> {
+  /// Linear<W> with law's gain k.
   [[nodiscard]] static Linear<W> apply(const Linear<S>& law) { return Linear<W>(law.gain()); }
 };
+/// SmoothPI{α1, α0} widened: the same gains on every channel of W, integrals at 0.
 template <Signal W, std::floating_point S>
   requires std::same_as<scalar_of<W>, S>
 struct Widening<W, SmoothPI<S>> {
+  /// SmoothPI<W> with law's α1, α0.
   [[nodiscard]] static SmoothPI<W> apply(const SmoothPI<S>& law) {
     return SmoothPI<W>(law.alpha1(), law.alpha0());
   }
 };
+/// SuperTwisting{ρ1, ρ0} widened: the same gains on every channel of W, integrals at 0.
 template <Signal W, std::floating_point S>
   requires std::same_as<scalar_of<W>, S>
 struct Widening<W, SuperTwisting<S>> {
+  /// SuperTwisting<W> with law's ρ1, ρ0.
   [[nodiscard]] static SuperTwisting<W> apply(const SuperTwisting<S>& law) {
     return SuperTwisting<W>(law.rho1(), law.rho0());
   }

@@ -34,6 +34,7 @@ struct ConvergenceRule {
   /// Consecutive samples within the band required, ≥ 1.
   std::int64_t hold_samples = 1;
 
+  /// A rule is set: tolerance not NaN and hold_samples ≥ 1.
   [[nodiscard]] constexpr bool enabled() const noexcept {
     return tolerance == tolerance && hold_samples >= 1;  // not NaN
   }
@@ -44,9 +45,13 @@ struct ConvergenceRule {
 /// samples any channel has spent within the band.
 template <std::floating_point S>
 struct ConvergenceTelemetry {
+  /// The error measure at the last sample, the largest over the channels.
   S measure = S{0};
+  /// The rule's band on the measure (NaN: no rule).
   S tolerance = std::numeric_limits<S>::quiet_NaN();
+  /// The fewest consecutive samples any channel has spent within the band (capped at hold_samples; 0 without a rule).
   std::int64_t samples_within = 0;
+  /// The rule's required count of consecutive samples within the band.
   std::int64_t hold_samples = 1;
 
   /// Every channel within the tolerance for the last hold_samples samples (false without a
@@ -62,13 +67,16 @@ struct ConvergenceTelemetry {
 template <Signal V>
 class ConvergenceMonitor {
  public:
+  /// The floating-point type of V's channels.
   using scalar_type = scalar_of<V>;
 
+  /// Sets the rule and restarts every channel's count (the measure is kept).
   void set_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     rule_ = rule;
     hold_ = static_cast<scalar_type>(rule.hold_samples);
     within_ = zero_signal<V>();
   }
+  /// The rule in force.
   [[nodiscard]] const ConvergenceRule<scalar_type>& rule() const noexcept { return rule_; }
 
   /// Records the error measure of channels i… (m ≥ 0) at this sample.
@@ -91,6 +99,7 @@ class ConvergenceMonitor {
     }
   }
 
+  /// The measure (largest over the channels), the rule, and the fewest samples within the band.
   [[nodiscard]] ConvergenceTelemetry<scalar_type> telemetry() const noexcept {
     ConvergenceTelemetry<scalar_type> t;
     t.tolerance = rule_.tolerance;
@@ -103,6 +112,7 @@ class ConvergenceMonitor {
     return t;
   }
 
+  /// Clears the measure and the counts (the rule is kept).
   void reset() noexcept {
     measure_ = zero_signal<V>();
     within_ = zero_signal<V>();

@@ -66,7 +66,9 @@ class FilterCascade {
   [[nodiscard]] const First& first() const noexcept { return first_; }
   /// The second stage.
   [[nodiscard]] const Second& second() const noexcept { return second_; }
+  /// The first stage, mutable (to set its convergence rule, say).
   [[nodiscard]] First& first() noexcept { return first_; }
+  /// The second stage, mutable.
   [[nodiscard]] Second& second() noexcept { return second_; }
 
   /// Both stages' convergence monitors in one (core/convergence.hpp): converged when each

@@ -99,8 +99,11 @@ class NonlinearManifoldFilter {
   [[nodiscard]] const V& manifold() const noexcept { return manifold_; }
   /// q = ∫sig(z3 − z1)^⅔dτ.
   [[nodiscard]] const V& integral() const noexcept { return q_; }
+  /// c, the gain of ∫sig(z3 − z1)^⅔dτ in J.
   [[nodiscard]] scalar_type manifold_gain() const noexcept { return c_; }
+  /// k1, the gain of sig(J)^½ in dz1/dt.
   [[nodiscard]] scalar_type k1() const noexcept { return k1_; }
+  /// k2, the gain of sign(J) in dz2/dt.
   [[nodiscard]] scalar_type k2() const noexcept { return k2_; }
 
   /// Convergence monitor (core/convergence.hpp): the measure is the manifold |J_k| at each
@@ -109,6 +112,7 @@ class NonlinearManifoldFilter {
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
+  /// The monitor's telemetry: max |J_k| over the channels and the samples within the band.
   [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
     return monitor_.telemetry();
   }

@@ -79,7 +79,9 @@ class SuperTwistingFilter {
   [[nodiscard]] const V& z3() const noexcept { return z3_; }
   /// w = ∫sign(x − z3)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
+  /// λ1, the gain of sig(x − z3)^½.
   [[nodiscard]] scalar_type lambda1() const noexcept { return lambda1_; }
+  /// λ0, the gain of ∫sign(x − z3)dτ; must exceed sup|ẍ|.
   [[nodiscard]] scalar_type lambda0() const noexcept { return lambda0_; }
 
   /// Convergence monitor (core/convergence.hpp): the measure is the stage error |x_k − z3_k|
@@ -89,6 +91,7 @@ class SuperTwistingFilter {
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
+  /// The monitor's telemetry: max |x_k − z3_k| over the channels and the samples within the band.
   [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
     return monitor_.telemetry();
   }

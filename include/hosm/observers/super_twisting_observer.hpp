@@ -121,6 +121,7 @@ class SuperTwistingObserver {
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
+  /// The monitor's telemetry: max |σ_k − σ̂_k| over the channels and the samples within the band.
   [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
     return monitor_.telemetry();
   }

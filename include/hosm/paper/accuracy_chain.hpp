@@ -49,6 +49,7 @@ enum class ChainQuantity {
   sigma,           ///< max |σ|
 };
 
+/// Every ChainQuantity, in chain order (from the observer to σ).
 inline constexpr std::array<ChainQuantity, 5> chain_quantities{
     ChainQuantity::observer_error, ChainQuantity::stage1_error, ChainQuantity::stage2_error,
     ChainQuantity::eps_rate, ChainQuantity::sigma};
@@ -69,11 +70,14 @@ inline constexpr std::array<ChainQuantity, 5> chain_quantities{
 /// observer, no filter) is std::nullopt.
 template <std::floating_point S>
 struct ChainMeasures {
+  /// The measures, indexed by ChainQuantity (std::nullopt where the law lacks the quantity).
   std::array<std::optional<S>, chain_quantities.size()> value{};
 
+  /// The measure of quantity q.
   [[nodiscard]] const std::optional<S>& operator[](ChainQuantity q) const noexcept {
     return value[static_cast<std::size_t>(q)];
   }
+  /// The measure of quantity q, writable.
   [[nodiscard]] std::optional<S>& operator[](ChainQuantity q) noexcept {
     return value[static_cast<std::size_t>(q)];
   }
@@ -184,10 +188,14 @@ inline constexpr std::array<Scenario, 4> asymptotic_scenarios{
 /// The two ranges of T over which slopes are fitted: the paper's sweep (4·10⁻³ … 2.5·10⁻⁴ s)
 /// and the asymptotic range (2.5·10⁻⁴ … 3.9·10⁻⁶ s = 10⁻³/256).
 struct PeriodRange {
+  /// The range's label, "paper" or "asymptotic".
   std::string_view name;
+  /// Smallest period of the range [s].
   double T_min;
+  /// Largest period of the range [s].
   double T_max;
 };
+/// The paper's range 2.5·10⁻⁴ … 4·10⁻³ s and the asymptotic range 10⁻³/256 … 2.5·10⁻⁴ s.
 inline constexpr std::array<PeriodRange, 2> asymptotic_ranges{{
     {"paper", 0.25e-3, 4e-3},
     {"asymptotic", 1e-3 / 256.0, 0.25e-3},
@@ -206,15 +214,20 @@ inline constexpr std::array<double, 11> asymptotic_sweep_periods{
 /// about 19 burst passages and one modulation. With N = 2 the chain agrees with N = 8 to all
 /// printed digits for T ≤ 2.5·10⁻⁴ s.
 struct AsymptoticSettings {
+  /// RK4 sub-steps N per sample (τ = T/N).
   int substeps = 2;
+  /// Run length [s]; the chain is measured over its second half.
   double tf = 120.0;
 };
 
 /// One scenario's chain over a sweep of T.
 template <std::floating_point S>
 struct ChainSweep {
+  /// The scenario swept.
   Scenario scenario = Scenario::smooth;
+  /// The swept sample periods T [s].
   std::vector<S> periods;
+  /// The chain at each period (measures[i] at periods[i]).
   std::vector<ChainMeasures<S>> measures;
 
   /// Least-squares log-log slope of quantity q over the periods in [T_min, T_max] (with a

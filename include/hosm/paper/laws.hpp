@@ -62,18 +62,24 @@ template <Signal V>
 template <DisturbanceObserver Observer>
 class ObserverCompensation {
  public:
+  /// The observer's signal (σ, u, f̂).
   using signal_type = typename Observer::signal_type;
+  /// The floating-point type of signal_type's channels.
   using scalar_type = scalar_of<signal_type>;
 
+  /// The term around `observer` (its states at their initial values).
   explicit ObserverCompensation(Observer observer) : observer_(std::move(observer)) {}
 
+  /// −f̂_k, f̂_k = observer.estimate(σ_k) from the observer's prior state.
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
     f_hat_ = observer_.estimate(s.sigma);
     return signal_type(-f_hat_);
   }
+  /// Advances the observer with σ_k and the total applied control u_applied over T.
   void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     observer_.advance(s.sigma, u_applied, s.period);
   }
+  /// Resets the observer and the stored f̂.
   void reset() {
     observer_.reset();
     f_hat_ = zero_signal<signal_type>();
@@ -83,6 +89,7 @@ class ObserverCompensation {
   [[nodiscard]] const signal_type& estimate() const noexcept { return f_hat_; }
   /// f̂_k as well: the term applies the raw estimate.
   [[nodiscard]] const signal_type& smooth_estimate() const noexcept { return f_hat_; }
+  /// The observer (its telemetry and convergence monitor).
   [[nodiscard]] const Observer& observer() const noexcept { return observer_; }
 
  private:
@@ -109,6 +116,7 @@ template <Signal V>
 using LevantFilteredCompensation =
     DisturbanceCompensation<SuperTwistingObserver<V>, LevantDifferentiator<V, 2>>;
 
+/// The compensation above: observer (15) and Levant's differentiator of order 2 with L = `lipschitz` ≥ sup|d³f/dt³| (2 for the paper's f).
 template <Signal V>
 [[nodiscard]] LevantFilteredCompensation<V> levant_filtered_compensation(
     scalar_of<V> lipschitz = scalar_of<V>(2)) {

@@ -35,7 +35,9 @@ namespace hosm {
 
 /// Ceilings of the loop settings (see the file comment).
 namespace loop_limits {
+/// Most sub-steps N per sample: 10⁶ Euler sub-steps of the paper's plant take ~10–30 ms.
 inline constexpr int max_substeps = 1'000'000;
+/// Most plant sub-steps (samples × N) in one run: 10¹¹, about an hour at ~30 ns each.
 inline constexpr double max_run_substeps = 1e11;
 }  // namespace loop_limits
 

@@ -9,6 +9,7 @@
 /// σ_{k+1} = (1 − k·T)·σ_k, stable only for |1 − k·T| < 1, i.e. k·T < 2 (for k·T ≥ 1 it
 /// already overshoots every sample: a warning too). Terms without a known discrete-time
 /// condition report nothing.
+/// Equations: `docs/equations.md#linear-term-stability`.
 
 #include "hosm/controllers/deadband.hpp"
 #include "hosm/controllers/linear.hpp"
@@ -25,7 +26,9 @@ namespace hosm {
 
 /// What check_stability found: one sentence per finding, empty when nothing was found.
 struct StabilityReport {
+  /// One sentence per finding, with the gain, T and the condition it breaks.
   std::vector<std::string> warnings;
+  /// No finding: every term with a known discrete-time condition meets it.
   [[nodiscard]] bool stable() const noexcept { return warnings.empty(); }
 };
 

@@ -15,6 +15,7 @@
 /// design/components.hpp and design/controllers.hpp are part of the calibration: change one
 /// and the constants must be measured again.) The family has no actuator (μ = 0) and runs in
 /// double: the bands are not calibrated for μ > 0, nor for float's rounding.
+/// Equations: `docs/equations.md#calibrated-bands`.
 
 #include <array>
 #include <limits>
@@ -55,6 +56,7 @@ inline constexpr std::array<double, 8> differentiator_innovation = {
 /// some cases: its constant is the 99th percentile rounded up, `twisting_coverage`. The
 /// coverage on fresh cases is what the property test measures (README "Choosing gains").
 inline constexpr double calibrated_coverage = 1.0;
+/// Fraction of the sweep's cases twisting_sigma covers (the 99th percentile rounded up: 298 of 300).
 inline constexpr double twisting_coverage = 0.993;  // ≥ 298 of 300: p99 = 244 ≤ 250
 /// Number of cases of the calibration sweep.
 inline constexpr int calibrated_cases = 300;

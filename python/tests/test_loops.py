@@ -115,9 +115,10 @@ def max_gap_while(call):
 
 
 @pytest.mark.parametrize("call", [
-    lambda: hosm.paper.run("smooth", tf=4.0),
-    lambda: hosm.simulate(hosm.Eq14(), hosm.SlidingVariablePlant(), tf=4.0),
-    lambda: hosm.simulate_batch("smooth", {"tf": 1.0}, rows=4, threads=1),
+    # Long enough (about 0.5 s each on an idle machine) that a held GIL would show.
+    lambda: hosm.paper.run("smooth", tf=120.0),
+    lambda: hosm.simulate(hosm.Eq14(), hosm.SlidingVariablePlant(), tf=120.0),
+    lambda: hosm.simulate_batch("smooth", {"tf": 8.0}, rows=16, threads=1),
     lambda: hosm.Eq14().process(np.zeros(2_000_000)),
 ], ids=["paper.run", "simulate", "simulate_batch", "process"])
 def test_the_gil_is_released(call):

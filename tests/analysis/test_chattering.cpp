@@ -482,7 +482,7 @@ TEMPLATE_TEST_CASE("half_spectrum: Bluestein's path equals a direct DFT for leng
                    "[analysis][chattering][fft]", float, double) {
   using S = TestType;
   const std::size_t n = GENERATE(std::size_t{7}, std::size_t{97}, std::size_t{1009},
-                                 std::size_t{2 * 2 * 3 * 101}, std::size_t{4999});
+                                 std::size_t{1212}  /* 2·2·3·101 */, std::size_t{4999});
   REQUIRE(ha::detail::bluestein_length(n) > 0);
   std::mt19937 rng(static_cast<std::uint32_t>(n));
   std::normal_distribution<double> noise;

@@ -328,7 +328,10 @@ template <class Integ, class C, class A>
       return {detail::super_twisting_columns, detail::super_twisting_defaults};
     case Scenario::super_twisting_actuator:
       return {detail::super_twisting_actuator_columns, detail::super_twisting_actuator_defaults};
-    case Scenario::first_order: break;
+    case Scenario::first_order:
+    case Scenario::smooth_no_filter:      // study variants of the accuracy-order sweep: not
+    case Scenario::smooth_levant_filter:  // batch scenarios (run_batch_row rejects them)
+      break;
   }
   return {detail::first_order_columns, detail::first_order_defaults};
 }
@@ -341,6 +344,11 @@ template <class Integ, class C, class A>
 template <class Integ = Euler>
 [[nodiscard]] BatchMetrics run_batch_row(Scenario id, std::span<const double> values,
                                          int substeps, bool dry = false) {
+  if (id == Scenario::smooth_no_filter || id == Scenario::smooth_levant_filter)
+    throw std::invalid_argument("simulate_batch: scenario '" + std::string(info(id).name) +
+                                "' is a study variant of the accuracy-order sweep, not a batch "
+                                "scenario (smooth, smooth_actuator, super_twisting, "
+                                "super_twisting_actuator, first_order)");
   const BatchLayout layout = batch_layout(id);
   if (values.size() != layout.names.size())
     throw std::invalid_argument("simulate_batch: a row of scenario '" +
@@ -384,7 +392,10 @@ template <class Integ = Euler>
         return detail::measure_run<Integ>(id, settings, row, std::move(c),
                                           SecondOrderLag<double>{row["mu"]}, dry);
       }
-      case Scenario::first_order: break;
+      case Scenario::first_order:
+      case Scenario::smooth_no_filter:
+      case Scenario::smooth_levant_filter:
+        break;
     }
     auto law = Linear<double>{row["k"]} + ContinuousFirstOrder<double>{row["rho"]};
     return detail::measure_run<Integ>(id, settings, row, sampled(std::move(law), T),

@@ -6,7 +6,11 @@
 /// `hosm::paper::eq14<double>` inside `hosm::SampledController` (including its fault policy
 /// for non-finite input), and as `hosm::SampledDataLoop` with the paper's plant and Euler,
 /// so the results agree bit for bit and the time ratio library/handwritten measures only
-/// what hosm's compile-time composition costs.
+/// what hosm's compile-time composition costs. That includes hosm's flush of subnormals
+/// (core/math.hpp: σ on entry, the argument of every signed power, the error and integral
+/// states after each update), which makes the update cost the same for every input: the
+/// hand-written code flushes at the same places (hw_flush). The flush's own cost, measured
+/// with it taken out of both (bench/README.md), is part of the library's update time.
 ///
 /// Order per sample (docs/equations.md#order-of-operations):
 ///  output:  e = σ − σ̂;  f̂ = 3·sig(e)^½ + 4·w;  u = −10σ + (−0.05·sig(σ)^½ − 5·I) + (−z1)
@@ -58,20 +62,33 @@ static inline void eq14_init(Eq14Controller* c, double T) {
 }
 
 static inline double hw_sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
-static inline double hw_sig_half(double x) { return copysign(sqrt(fabs(x)), x); }
-static inline double hw_sig_third(double x) { return cbrt(x); }
+/* A subnormal is ±0 (DBL_MIN = 2^-1022, the smallest normal double). */
+static inline double hw_flush(double x) { return fabs(x) < 0x1p-1022 ? copysign(0.0, x) : x; }
+static inline double hw_sig_half(double x) {
+  x = hw_flush(x);
+  return copysign(sqrt(fabs(x)), x);
+}
+/* cbrt at the cost of a normal cbrt for every x (±0 is handed to cbrt as 1). */
+static inline double hw_cbrt(double x) {
+  x = hw_flush(x);
+  const int zero = x == 0.0;
+  const double c = cbrt(zero ? 1.0 : x);
+  return zero ? x : c;
+}
+static inline double hw_sig_third(double x) { return hw_cbrt(x); }
 static inline double hw_sig_two_thirds(double x) {
-  const double c = cbrt(x);
+  const double c = hw_cbrt(x);
   return c * fabs(c);
 }
 
 /* Phase 1: u_k from the prior state and σ_k. */
 static inline double eq14_output(Eq14Controller* c, double sigma) {
   c->faulted = !isfinite(sigma);
+  sigma = hw_flush(sigma);
   if (!c->faulted) {
     double u = -10.0 * sigma;
     u = u + (-0.05 * hw_sig_half(sigma) - 5.0 * c->pi_integral);
-    c->obs_error = sigma - c->sigma_hat;
+    c->obs_error = hw_flush(sigma - c->sigma_hat);
     c->f_hat = 3.0 * hw_sig_half(c->obs_error) + 4.0 * c->obs_w;
     u = u + (-c->z1);
     if (isfinite(u)) return u;
@@ -85,21 +102,22 @@ static inline double eq14_output(Eq14Controller* c, double sigma) {
 static inline void eq14_advance(Eq14Controller* c, double sigma, double u_applied) {
   if (!c->faulted && isfinite(sigma) && isfinite(u_applied)) {
     const double T = c->T;
-    c->pi_integral = c->pi_integral + T * hw_sig_third(sigma);
+    sigma = hw_flush(sigma);
+    c->pi_integral = hw_flush(c->pi_integral + T * hw_sig_third(sigma));
 
     const double mid = c->z3;
     const double e3 = c->f_hat - c->z3;
-    c->z3 = c->z3 + T * (1.5 * hw_sig_half(e3) + 2.0 * c->flt_w);
-    c->flt_w = c->flt_w + T * hw_sign(e3);
+    c->z3 = hw_flush(c->z3 + T * (1.5 * hw_sig_half(e3) + 2.0 * c->flt_w));
+    c->flt_w = hw_flush(c->flt_w + T * hw_sign(e3));
 
     const double d = mid - c->z1;
-    c->J = d + 0.2 * c->q;
-    c->z1 = c->z1 + T * (c->z2 + 10.0 * hw_sig_half(c->J));
-    c->z2 = c->z2 + T * (5.0 * hw_sign(c->J));
-    c->q = c->q + T * hw_sig_two_thirds(d);
+    c->J = hw_flush(d + 0.2 * c->q);
+    c->z1 = hw_flush(c->z1 + T * (c->z2 + 10.0 * hw_sig_half(c->J)));
+    c->z2 = hw_flush(c->z2 + T * (5.0 * hw_sign(c->J)));
+    c->q = hw_flush(c->q + T * hw_sig_two_thirds(d));
 
-    c->sigma_hat = c->sigma_hat + T * (c->f_hat + u_applied);
-    c->obs_w = c->obs_w + T * hw_sign(c->obs_error);
+    c->sigma_hat = hw_flush(c->sigma_hat + T * (c->f_hat + u_applied));
+    c->obs_w = hw_flush(c->obs_w + T * hw_sign(c->obs_error));
     c->held = u_applied;
   } else if (!c->faulted) {
     ++c->faults;

@@ -351,13 +351,16 @@ TEMPLATE_TEST_CASE("SampledController: a vector ChannelwiseLaw run channel by ch
 // --- Edges of the fault policy, pinned exactly (issue 19: each of these survived a mutant).
 
 TEMPLATE_TEST_CASE("SampledController: a vector law whose output is non-finite on a finite "
-                   "sigma holds the last applied u on every channel, not 0",
+                   "sigma holds the last applied u on every channel (not 0)",
                    "[controllers][sampled_controller][fault][vector]", float, double) {
   using S = TestType;
   using V = Eigen::Matrix<S, 4, 1>;
   // Linear(max)·σ overflows to ±Inf on a channel with |σ| > 1: a finite σ, a non-finite output.
   const S huge_gain = std::numeric_limits<S>::max();
-  const auto check_hold = [](auto& c) {
+  // Channel 2 overflows. A law with channel kernels holds that channel only (the per-channel
+  // fault policy); a whole-signal law holds every channel. A held channel keeps the last
+  // *applied* u_i, not 0 and not the last output.
+  const auto check_hold = [](auto& c, bool per_channel) {
     const V good(S(0.5), S(-0.25), S(0.125), S(-0.5));
     const V u0 = c.output(good);
     const V applied = V(S(-0.5) * u0);  // what a saturation let through: not the output
@@ -371,78 +374,87 @@ TEMPLATE_TEST_CASE("SampledController: a vector law whose output is non-finite o
     REQUIRE(c.fault_count() == 1);
     for (int i = 0; i < 4; ++i) {
       CAPTURE(i);
-      REQUIRE(u1[i] == applied[i]);
+      if (i == 2 || !per_channel) {
+        REQUIRE(u1[i] == applied[i]);
+      } else {
+        REQUIRE(std::isfinite(u1[i]));
+        REQUIRE(u1[i] != applied[i]);
+      }
     }
     c.advance(overflowing, u1);
-    REQUIRE(c.held_output() == applied);
+    REQUIRE(c.held_output()[2] == applied[2]);
+    if (!per_channel) REQUIRE(c.held_output() == applied);
   };
   SECTION("a ChannelwiseLaw (run lane by lane)") {
     auto law = Linear<V>(huge_gain) + SmoothPI<V>(S(1), S(1));
     STATIC_REQUIRE(hosm::ChannelwiseLaw<decltype(law)>);
     SampledController<decltype(law)> c(law, S(1e-3));
-    check_hold(c);
+    check_hold(c, true);
   }
   SECTION("a whole-signal law") {
     auto law = hosm::sum(hosm::test::WholeSignalOnly<Linear<V>>{Linear<V>(huge_gain)},
                          hosm::test::WholeSignalOnly<SmoothPI<V>>{SmoothPI<V>(S(1), S(1))});
     STATIC_REQUIRE_FALSE(hosm::ChannelwiseLaw<decltype(law)>);
     SampledController<decltype(law)> c(law, S(1e-3));
-    check_hold(c);
+    check_hold(c, false);
   }
 }
 
+namespace {
+/// A law whose state x can overflow: u = −x − 10σ; advance adds σ to x, or +Inf when σ > 1
+/// (the overflow). −10σ overflows for |σ| > 1.8e307 with x healthy.
+struct OverflowingLaw {
+  using signal_type = double;
+  double x = 0.0;
+  [[nodiscard]] double output(const hosm::Sample<double>& s) const { return -x - 10.0 * s.sigma; }
+  void advance(const hosm::Sample<double>& s, double /*u*/) {
+    x += s.sigma > 1.0 ? std::numeric_limits<double>::infinity() : s.sigma;
+  }
+  void reset() { x = 0.0; }
+};
+}  // namespace
+
 TEST_CASE("SampledController: the law is reset on exactly the recovery_samples-th consecutive "
-          "non-finite output, and a good sample restarts the count",
+          "non-finite output from overflowed states; a good sample restarts the count",
           "[controllers][sampled_controller][fault][recovery]") {
-  using C = SampledController<Eq14Like>;
+  using C = SampledController<OverflowingLaw>;
   // The README and the class comment promise 8.
   REQUIRE(C::recovery_samples == 8);  // at run time, so that a changed count fails a test
-  constexpr double T = 1e-3;
-  constexpr double absurd = 1e308;  // finite, but −10·σ overflows: a non-finite output
-  auto c = hosm::sampled(eq14_like(), T);
-  const std::array<double, 7> initial = states_of(c);
-  const auto good_sample = [&c] {
-    const double u = c.output(0.2);
-    REQUIRE_FALSE(c.last_sample_faulted());
-    c.advance(0.2, u);
-  };
-  const auto absurd_sample = [&c, absurd] {
-    const double u = c.output(absurd);
-    REQUIRE(c.last_sample_faulted());
+  C c(OverflowingLaw{}, 1e-3);
+  const auto sample = [&c](double sigma) {  // true when the sample faulted
+    const double u = c.output(sigma);
+    const bool faulted = c.last_sample_faulted();
     REQUIRE(std::isfinite(u));
-    c.advance(absurd, u);
+    c.advance(sigma, u);
+    return faulted;
   };
-  for (int k = 0; k < 10; ++k) good_sample();
-  const std::array<double, 7> moved = states_of(c);
-  REQUIRE(moved != initial);
+  for (int k = 0; k < 10; ++k) REQUIRE_FALSE(sample(0.2));
+  REQUIRE(c.law().x > 0.0);
 
-  // recovery_samples − 1 in a row: ordinary faults, the states are kept.
+  // recovery_samples − 1 absurd σ in a row (healthy states, −10σ overflows): faults only.
+  for (std::int64_t j = 1; j < C::recovery_samples; ++j) REQUIRE(sample(1e308));
+  REQUIRE(c.law_resets() == 0);
+  // A good sample restarts the count ...
+  REQUIRE_FALSE(sample(0.2));
+  // ... so after the state overflows (σ = 2 > 1), it takes recovery_samples more
+  // non-finite outputs, not one, before the probe at σ = 0 finds it and resets the law.
+  REQUIRE_FALSE(sample(2.0));
+  REQUIRE(std::isinf(c.law().x));
   for (std::int64_t j = 1; j < C::recovery_samples; ++j) {
     CAPTURE(j);
-    absurd_sample();
+    REQUIRE(sample(0.2));
     REQUIRE(c.law_resets() == 0);
-    REQUIRE(states_of(c) == moved);
+    REQUIRE(std::isinf(c.law().x));
   }
-  // A good sample in between restarts the count ...
-  good_sample();
-  const std::array<double, 7> moved_again = states_of(c);
-  for (std::int64_t j = 1; j < C::recovery_samples; ++j) {
-    CAPTURE(j);
-    absurd_sample();
-    REQUIRE(c.law_resets() == 0);
-    REQUIRE(states_of(c) == moved_again);
-  }
-  // ... so only the recovery_samples-th in a row resets the law to its initial states.
-  absurd_sample();
+  REQUIRE(sample(0.2));
   REQUIRE(c.law_resets() == 1);
-  REQUIRE(states_of(c) == initial);
-  // And the count starts again from the reset: exactly recovery_samples more for the next one.
-  for (std::int64_t j = 1; j < C::recovery_samples; ++j) absurd_sample();
+  REQUIRE(c.status() == hosm::SampleStatus::law_reset);
+  REQUIRE(c.law().x == 0.0);
+  REQUIRE_FALSE(sample(0.2));  // the reset law works again
+  // 8 absurd σ in a row with healthy states: the probe finds them healthy, nothing is reset
+  // (a sensor stuck at ±max must not reset good states).
+  for (std::int64_t j = 0; j < 2 * C::recovery_samples; ++j) REQUIRE(sample(1e308));
   REQUIRE(c.law_resets() == 1);
-  absurd_sample();
-  REQUIRE(c.law_resets() == 2);
-  REQUIRE(c.fault_count() == 3 * C::recovery_samples - 1);
-  REQUIRE(c.sample_index() == 11 + 3 * C::recovery_samples - 1);
 }
 
 // Why `advance` checks σ again although `output` already did: the protocol (output(σ_k), then
@@ -450,8 +462,8 @@ TEST_CASE("SampledController: the law is reset on exactly the recovery_samples-t
 // standby controller tracking the applied control (bumpless transfer) calls only `advance`,
 // and a caller may pass advance a σ that differs from the one given to output. Without the
 // check in `advance`, a NaN σ there would reach the law's integrators and poison them for good.
-TEST_CASE("SampledController: advance checks sigma itself, so an advance without output, or "
-          "with another sigma, cannot poison the states",
+TEST_CASE("SampledController: advance checks sigma itself: an advance without output (or "
+          "with another sigma) cannot poison the states",
           "[controllers][sampled_controller][fault]") {
   constexpr double T = 1e-3;
   const double nan = std::numeric_limits<double>::quiet_NaN();

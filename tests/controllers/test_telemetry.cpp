@@ -7,12 +7,13 @@
 
 #include <Eigen/Core>
 
-#include <cstring>
+#include <cmath>
 
 namespace {
 template <class S>
 bool same_bits(S a, S b) {
-  return std::memcmp(&a, &b, sizeof(S)) == 0;
+  // Values and sign bits (NaN == NaN here): a bit-for-bit copy of a telemetry field.
+  return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
 }
 }  // namespace
 

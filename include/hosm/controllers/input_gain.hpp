@@ -195,11 +195,9 @@ class InputGain {
   /// g·x for a scalar, diagonal (channel-wise product) or full gain g.
   static signal_type apply(const Gain& g, const signal_type& x) noexcept {
     using kind = detail::input_gain_kind<Gain, signal_type>;
-    if constexpr (kind::scalar) {
-      return signal_type(g * x);
-    } else if constexpr (kind::diagonal) {
+    if constexpr (kind::diagonal) {
       return signal_type(g.cwiseProduct(x));
-    } else {
+    } else {  // a scalar gain, or a full matrix: the product g·x
       return signal_type(g * x);
     }
   }

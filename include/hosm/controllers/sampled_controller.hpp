@@ -459,8 +459,10 @@ class SampledController {
   /// The slow path of `advance`: only the channels that were usable at `output` and whose
   /// applied control is finite advance.
   void faulted_advance(const signal_type& sigma, const signal_type& u_applied) noexcept {
+    bool newly_faulted = false;
     if (!sample_abnormal_) {
-      // σ or u_applied went bad between output and advance: classify as output would have.
+      // σ or u_applied went bad between output and advance (or advance is called alone):
+      // classify as output would have, and count a held channel as a fault.
       abnormal_ = true;
       sample_abnormal_ = true;
       for (int i = 0; i < channels; ++i) {
@@ -468,9 +470,9 @@ class SampledController {
         status_[at(i)] = a <= std::numeric_limits<scalar_type>::max()
                              ? (a <= sigma_bound_ ? SampleStatus::ok : SampleStatus::held_implausible)
                              : SampleStatus::held_nonfinite;
+        newly_faulted = newly_faulted || is_held(status_[at(i)]);
       }
     }
-    bool newly_faulted = false;
     for (int i = 0; i < channels; ++i) {
       if (!is_held(status_[at(i)]) && !std::isfinite(channel(u_applied, i))) {
         status_[at(i)] = SampleStatus::held_nonfinite;

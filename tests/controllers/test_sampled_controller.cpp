@@ -408,7 +408,11 @@ struct OverflowingLaw {
   double x = 0.0;
   [[nodiscard]] double output(const hosm::Sample<double>& s) const { return -x - 10.0 * s.sigma; }
   void advance(const hosm::Sample<double>& s, double /*u*/) {
-    x += s.sigma > 1.0 ? std::numeric_limits<double>::infinity() : s.sigma;
+    if (s.sigma > 1.0) {
+      x = std::numeric_limits<double>::infinity();
+    } else {
+      x = x + s.sigma;
+    }
   }
   void reset() { x = 0.0; }
 };

@@ -147,10 +147,11 @@ constexpr double recursive[] = {1.1, 1.5, 2, 3, 5, 7, 10, 12};
 std::vector<double> from_recursive(int n) {
   std::vector<double> lambda(static_cast<std::size_t>(n + 1));
   lambda[static_cast<std::size_t>(n)] = published::recursive[n];
-  for (int j = n - 1; j >= 0; --j)
-    lambda[static_cast<std::size_t>(j)] =
-        published::recursive[j] *
-        std::pow(lambda[static_cast<std::size_t>(j + 1)], static_cast<double>(j) / (j + 1));
+  for (int j = n - 1; j >= 0; --j) {
+    const auto at = static_cast<std::size_t>(j);
+    lambda[at] = published::recursive[j] *
+                 std::pow(lambda[at + 1], static_cast<double>(j) / static_cast<double>(j + 1));
+  }
   return lambda;
 }
 

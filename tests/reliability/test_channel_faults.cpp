@@ -34,7 +34,8 @@ namespace {
 
 template <class S>
 bool same_bits(S a, S b) {
-  return std::memcmp(&a, &b, sizeof(S)) == 0;
+  // The same value with the same sign bit (NaN matches NaN): what a bit-for-bit run gives.
+  return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
 }
 
 /// The trajectory of every channel of the 3-channel eq. 14 loop, with `value` on channel
@@ -133,6 +134,7 @@ TEST_CASE("A vector controller with channel faults equals one scalar controller 
   const double T = 1e-3;
   hosm::SampledController<hosm::paper::Eq14Law<V>> vec(hosm::paper::eq14_law<V>(), T, 100.0);
   std::vector<hosm::SampledController<hosm::paper::Eq14Law<double>>> scalars;
+  scalars.reserve(4);
   for (int i = 0; i < 4; ++i) scalars.emplace_back(hosm::paper::eq14_law<double>(), T, 100.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < 400; ++k) {

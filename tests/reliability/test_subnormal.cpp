@@ -50,7 +50,9 @@ std::vector<S> subnormals() {
 
 template <class S>
 bool same_bits(S a, S b) {
-  return std::memcmp(&a, &b, sizeof(S)) == 0;
+  // The same value with the same sign bit (NaN matches NaN): values are the same bit for bit
+  // up to the NaN payload.
+  return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
 }
 
 /// Every state of a paper law that the law exposes, checked for subnormals.

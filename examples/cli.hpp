@@ -81,12 +81,19 @@ struct DivergedError {
 
 /// 'text', escaped and truncated (for messages).
 [[nodiscard]] inline std::string quote_arg(std::string_view text) {
-  return "'" + escaped(text) + "'";
+  // Appended, not `"'" + escaped(text) + "'"`: GCC 12 at -O3 reports a false -Wrestrict
+  // on operator+(const char*, std::string&&), an error under -Werror.
+  std::string out(1, '\'');
+  out += escaped(text);
+  out += '\'';
+  return out;
 }
 
 /// "--name" for a message; `option` is given without the dashes.
 [[nodiscard]] inline std::string dashed(std::string_view option) {
-  return "--" + escaped(option);
+  std::string out("--");  // appended for the same reason as in quote_arg
+  out += escaped(option);
+  return out;
 }
 
 /// The options of one command line, as raw strings, in order.

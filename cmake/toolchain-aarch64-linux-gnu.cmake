@@ -26,12 +26,16 @@ set(HOSM_CROSS_PREFIX /opt/hosm-cross/aarch64 CACHE PATH
 find_program(HOSM_QEMU_AARCH64 qemu-aarch64 REQUIRED)
 set(CMAKE_CROSSCOMPILING_EMULATOR "${HOSM_QEMU_AARCH64};-L;${HOSM_CROSS_SYSROOT}")
 
-# Libraries, headers and packages from the target's roots only; programs from the host.
+# Libraries and headers from the target's roots only; programs from the host. Packages from
+# the target's roots first, then the given prefixes as they are (BOTH): a consumer's
+# -DCMAKE_PREFIX_PATH=<an installed hosm> must be found as given (ctest consumer_find_package),
+# and hosm and Eigen are architecture independent; Catch2 still comes from HOSM_CROSS_PREFIX,
+# which is searched first.
 set(CMAKE_FIND_ROOT_PATH "${HOSM_CROSS_PREFIX}" "${HOSM_CROSS_SYSROOT}")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 
 # Eigen is the same for every architecture (Debian ships it as Arch: all).
 if(NOT DEFINED Eigen3_DIR AND EXISTS /usr/share/eigen3/cmake/Eigen3Config.cmake)

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <limits>
@@ -113,7 +114,7 @@ class InputGain {
       if (!(b.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() <=
             std::numeric_limits<scalar_type>::max()))
         return {"InputGain", "b", static_cast<double>(b.sum()), "finite in every entry"};
-      const Eigen::FullPivLU<Gain> lu(b);
+      const auto lu = lu_of(b);
       const auto det = static_cast<double>(lu.determinant());
       const bool invertible = lu.isInvertible() && all_finite_matrix(Gain(lu.inverse()));
       return config::require(invertible, "InputGain", "b", det,
@@ -188,8 +189,19 @@ class InputGain {
     } else if constexpr (kind::diagonal) {
       return Gain(b.cwiseInverse());
     } else {
-      return Gain(Eigen::FullPivLU<Gain>(b).inverse());
+      return Gain(lu_of(b).inverse());
     }
+  }
+
+  /// b's full-pivot LU, with Eigen's default rank threshold (min(rows, cols)·ε) set explicitly:
+  /// left unset, GCC 12 at -O3 (aarch64) reports Eigen's m_prescribedThreshold as
+  /// maybe-uninitialized, an error under -Werror.
+  static Eigen::FullPivLU<Gain> lu_of(const Gain& b) {
+    Eigen::FullPivLU<Gain> lu(b.rows(), b.cols());
+    lu.setThreshold(static_cast<scalar_type>(std::min(b.rows(), b.cols())) *
+                    std::numeric_limits<scalar_type>::epsilon());
+    lu.compute(b);
+    return lu;
   }
 
   /// g·x for a scalar, diagonal (channel-wise product) or full gain g.

@@ -279,8 +279,9 @@ struct DifferentiatorDesign {
   d.n = n;
   d.L = L;
   d.T = T;
+  // Each table has n + 1 entries: bounded by its size, the copy needs no knowledge of n.
   const auto fill = [&](const auto& table) {
-    for (int i = 0; i <= n; ++i) d.lambdas[static_cast<std::size_t>(i)] = table[static_cast<std::size_t>(i)];
+    for (std::size_t i = 0; i < table.size(); ++i) d.lambdas[i] = table[i];
   };
   switch (n) {
     case 1: fill(levant_lambdas<1>()); break;

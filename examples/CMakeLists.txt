@@ -4,8 +4,6 @@
 
 file(GLOB hosm_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(SORT hosm_example_sources)
-# hosm_examples: every example (the lint-headers build preset builds it).
-add_custom_target(hosm_examples)
 foreach(hosm_example_source IN LISTS hosm_example_sources)
   cmake_path(GET hosm_example_source STEM LAST_ONLY hosm_example_name)
   if(TARGET "${hosm_example_name}")
@@ -16,7 +14,6 @@ foreach(hosm_example_source IN LISTS hosm_example_sources)
   add_executable("${hosm_example_name}" "${hosm_example_source}")
   target_link_libraries("${hosm_example_name}" PRIVATE hosm::hosm)
   hosm_target_warnings("${hosm_example_name}")
-  add_dependencies(hosm_examples "${hosm_example_name}")
 endforeach()
 
 # ---------------------------------------------------------------------------

@@ -161,8 +161,8 @@ int main(int argc, char** argv) {
         return study(name, make, make18, periods, a);
       }));
     };
-    launch("paper cascade (16)", [] { return law_with(hosm::paper_filter_cascade<S>()); },
-           [] { return law18_with(hosm::paper_filter_cascade<S>()); });
+    launch("paper cascade (16)", [] { return law_with(hosm::paper::paper_filter_cascade<S>()); },
+           [] { return law18_with(hosm::paper::paper_filter_cascade<S>()); });
     launch("none (raw f_hat)", [] { return hp::eq14_no_filter_law<S>(); },
            [] {
              return hosm::Linear<S>{S(10)} +

@@ -15,7 +15,7 @@ int run() {
   // u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓ − f̂_smooth     (eq. 14, with eqs. 15 and 16)
   auto law = Linear{10.0} + SmoothPI{0.05, 5.0} +
              DisturbanceCompensation{SuperTwistingObserver{3.0, 4.0},
-                                     paper_filter_cascade<double>()};
+                                     paper::paper_filter_cascade<double>()};
   auto controller = sampled(law, T);
 
   SlidingVariablePlant<double> plant{1.0};  // dσ/dt = e^σ − 1 + sin t + u, σ(0) = 1

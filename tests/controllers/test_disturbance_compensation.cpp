@@ -5,6 +5,7 @@
 #include <hosm/controllers/disturbance_compensation.hpp>
 #include <hosm/controllers/linear.hpp>
 #include <hosm/controllers/sampled_controller.hpp>
+#include <hosm/paper/laws.hpp>
 #include <hosm/controllers/sum.hpp>
 #include <hosm/core/concepts.hpp>
 #include <hosm/filters/filter_cascade.hpp>
@@ -85,7 +86,7 @@ using Paper = DisturbanceCompensation<SuperTwistingObserver<V>, hosm::PaperFilte
 
 template <hosm::Signal V>
 Paper<V> paper_compensation() {
-  return {SuperTwistingObserver<V>{}, hosm::paper_filter_cascade<V>()};
+  return {hosm::paper::paper_observer<V>(), hosm::paper::paper_filter_cascade<V>()};
 }
 
 static_assert(hosm::ControlLaw<Paper<double>>);
@@ -126,7 +127,7 @@ TEMPLATE_TEST_CASE("DisturbanceCompensation: equals the observer and cascade dri
   const S T = S(1e-3);
   auto comp = paper_compensation<S>();
   SuperTwistingObserver<S> observer(S(3), S(4));
-  auto filter = hosm::paper_filter_cascade<S>();
+  auto filter = hosm::paper::paper_filter_cascade<S>();
   for (int k = 0; k < 3000; ++k) {
     const S t = static_cast<S>(k) * T;
     const S sigma = S(0.2) * std::sin(S(3) * t) + S(0.01) * std::cos(S(40) * t);
@@ -223,7 +224,7 @@ TEMPLATE_TEST_CASE("DisturbanceCompensation: the channel kernels give the whole-
   using Law = DisturbanceCompensation<SuperTwistingObserver<V>, hosm::PaperFilterCascade<V>>;
   STATIC_REQUIRE(hosm::ChannelwiseLaw<Law>);
   const Law law(SuperTwistingObserver<V>(TestType(3), TestType(4)),
-                hosm::paper_filter_cascade<V>());
+                hosm::paper::paper_filter_cascade<V>());
   hosm::test::require_law_kernels_match(law, law, [](const Law& l) {
     return std::vector<V>{l.estimate(),
                           l.smooth_estimate(),

@@ -65,7 +65,7 @@ auto eq14_like() {
   using Comp = hosm::DisturbanceCompensation<hosm::SuperTwistingObserver<double>,
                                              hosm::PaperFilterCascade<double>>;
   return Linear<double>(10.0) + SmoothPI<double>(0.05, 5.0) +
-         Comp(hosm::SuperTwistingObserver<double>(3.0, 4.0), hosm::paper_filter_cascade<double>());
+         Comp(hosm::SuperTwistingObserver<double>(3.0, 4.0), hosm::paper::paper_filter_cascade<double>());
 }
 using Eq14Like = decltype(eq14_like());
 

@@ -14,6 +14,7 @@
 
 #include <hosm/core/concepts.hpp>
 #include <hosm/filters/filter_cascade.hpp>
+#include <hosm/paper/laws.hpp>
 
 #include "../support/approx.hpp"
 #include "../support/channelwise.hpp"
@@ -64,7 +65,7 @@ struct Smoothness {
 
 /// The paper cascade fed with smooth(t) plus a ±a square wave at the Nyquist rate 1/(2T).
 Smoothness chatter_response(double T, double a, double tf) {
-  auto filter = hosm::paper_filter_cascade<double>();
+  auto filter = hosm::paper::paper_filter_cascade<double>();
   const auto n = static_cast<std::int64_t>(std::llround(tf / T));
   std::vector<double> x(static_cast<std::size_t>(n));
   std::vector<double> y(static_cast<std::size_t>(n));
@@ -108,7 +109,7 @@ TEMPLATE_TEST_CASE("paper_filter_cascade: SuperTwistingFilter{1.5, 2} then "
                    "NonlinearManifoldFilter{0.2, 10, 5}, stepped as eq. (16)",
                    "[filters][filter_cascade]", float, double) {
   using S = TestType;
-  auto cascade = hosm::paper_filter_cascade<S>();
+  auto cascade = hosm::paper::paper_filter_cascade<S>();
   SuperTwistingFilter<S> stage1(S(1.5), S(2));
   NonlinearManifoldFilter<S> stage2(S(0.2), S(10), S(5));
   const S T = S(1e-3);
@@ -140,7 +141,7 @@ TEST_CASE("paper_filter_cascade: J -> 0 and z1 -> its input in finite time",
     double steady_error = 0.0;
   };
   const auto run = [](double T) {
-    auto filter = hosm::paper_filter_cascade<double>();
+    auto filter = hosm::paper::paper_filter_cascade<double>();
     const auto n = static_cast<std::int64_t>(std::llround(40.0 / T));
     Run r;
     for (std::int64_t k = 0; k < n; ++k) {
@@ -195,9 +196,9 @@ TEST_CASE("paper_filter_cascade: the output is smooth when the input chatters at
 TEST_CASE("paper_filter_cascade: a vector signal gives the scalar result per channel",
           "[filters][filter_cascade][vector]") {
   using V = Eigen::Vector2d;
-  auto vec = hosm::paper_filter_cascade<V>();
-  auto ch0 = hosm::paper_filter_cascade<double>();
-  auto ch1 = hosm::paper_filter_cascade<double>();
+  auto vec = hosm::paper::paper_filter_cascade<V>();
+  auto ch0 = hosm::paper::paper_filter_cascade<double>();
+  auto ch1 = hosm::paper::paper_filter_cascade<double>();
   constexpr double T = 1e-3;
   for (int k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * T;
@@ -218,7 +219,7 @@ template <class V>
 struct FilterWithoutKernels {
   using signal_type = V;
   using scalar_type = hosm::scalar_of<V>;
-  SuperTwistingFilter<V> inner;
+  SuperTwistingFilter<V> inner{1.5, 2};
   [[nodiscard]] const V& output() const noexcept { return inner.output(); }
   void advance(const V& x, scalar_type T) noexcept { inner.advance(x, T); }
   void reset() noexcept { inner.reset(); }
@@ -234,7 +235,7 @@ TEMPLATE_TEST_CASE("FilterCascade: the channel kernels run both stages in the wh
   using Mixed = FilterCascade<FilterWithoutKernels<V>, NonlinearManifoldFilter<V>>;
   STATIC_REQUIRE(hosm::Filter<Mixed>);
   STATIC_REQUIRE_FALSE(hosm::ChannelwiseFilter<Mixed>);
-  const Cascade cascade = hosm::paper_filter_cascade<V>();
+  const Cascade cascade = hosm::paper::paper_filter_cascade<V>();
   hosm::test::require_filter_kernels_match(cascade, cascade, [](const Cascade& c) {
     return std::vector<V>{c.first().z3(), c.first().integral(), c.second().z1(),
                           c.second().z2(), c.second().integral(), c.second().manifold()};

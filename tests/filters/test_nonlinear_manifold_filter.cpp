@@ -45,7 +45,7 @@ struct Settling {
 
 /// A constant input x (stage 2 fed with an already settled z3).
 Settling settle(double x, double T, double tf, double threshold) {
-  NonlinearManifoldFilter<double> filter;
+  NonlinearManifoldFilter<double> filter{0.2, 10, 5};
   const auto n = static_cast<std::int64_t>(std::llround(tf / T));
   Settling r{0.0, 0.0, 0.0, 0.0};
   for (std::int64_t k = 0; k < n; ++k) {
@@ -70,14 +70,14 @@ static_assert(hosm::Filter<NonlinearManifoldFilter<double, hosm::IntegralClamp<d
 }  // namespace
 
 TEMPLATE_TEST_CASE("NonlinearManifoldFilter: output and states equal the closed form along a "
-                   "sequence (paper gains by default)",
+                   "sequence (the paper's gains)",
                    "[filters][nonlinear_manifold_filter]", float, double) {
   using S = TestType;
   const S c = S(0.2);
   const S k1 = S(10);
   const S k2 = S(5);
   const S T = S(1e-2);
-  NonlinearManifoldFilter<S> filter;
+  NonlinearManifoldFilter<S> filter{0.2, 10, 5};
   NonlinearManifoldFilter<S> explicit_gains(c, k1, k2);
   const std::array<S, 9> inputs{S(0), S(1), S(-0.5), tiny<S>(), S(2), S(-2), S(0), S(1e-6),
                                 -tiny<S>()};
@@ -151,7 +151,7 @@ TEST_CASE("NonlinearManifoldFilter: the opposite signs would not converge (why t
     q += T * std::copysign(std::pow(std::fabs(d), 2.0 / 3.0), d);
     worst = std::max(worst, std::fabs(1.0 - z1));
   }
-  NonlinearManifoldFilter<double> filter;
+  NonlinearManifoldFilter<double> filter{0.2, 10, 5};
   for (int k = 0; k < 5000; ++k) filter.advance(1.0, T);
   REQUIRE(worst > 10.0);
   REQUIRE(std::fabs(1.0 - filter.output()) < 0.5);
@@ -160,9 +160,9 @@ TEST_CASE("NonlinearManifoldFilter: the opposite signs would not converge (why t
 TEST_CASE("NonlinearManifoldFilter: a vector signal gives the scalar result per channel",
           "[filters][nonlinear_manifold_filter][vector]") {
   using V = Eigen::Vector2d;
-  NonlinearManifoldFilter<V> vec;
-  NonlinearManifoldFilter<double> ch0;
-  NonlinearManifoldFilter<double> ch1;
+  NonlinearManifoldFilter<V> vec{0.2, 10, 5};
+  NonlinearManifoldFilter<double> ch0{0.2, 10, 5};
+  NonlinearManifoldFilter<double> ch1{0.2, 10, 5};
   constexpr double T = 1e-3;
   for (int k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * T;

@@ -42,7 +42,7 @@ struct Tracking {
 
 /// Drives the filter with x(t) = offset + a·sin(ω t) (|ẍ| ≤ a·ω² < λ0 = 2).
 Tracking track(double offset, double a, double omega, double T, double tf, double threshold) {
-  SuperTwistingFilter<double> filter;
+  SuperTwistingFilter<double> filter{1.5, 2};
   const auto n = static_cast<std::int64_t>(std::llround(tf / T));
   Tracking r{0.0, 0.0};
   for (std::int64_t k = 0; k < n; ++k) {
@@ -63,13 +63,13 @@ static_assert(hosm::Filter<SuperTwistingFilter<double, hosm::IntegralClamp<doubl
 }  // namespace
 
 TEMPLATE_TEST_CASE("SuperTwistingFilter: output and states equal the closed form along a "
-                   "sequence (paper gains by default)",
+                   "sequence (the paper's gains)",
                    "[filters][super_twisting_filter]", float, double) {
   using S = TestType;
   const S lambda1 = S(1.5);
   const S lambda0 = S(2);
   const S T = S(1e-2);
-  SuperTwistingFilter<S> filter;
+  SuperTwistingFilter<S> filter{1.5, 2};
   SuperTwistingFilter<S> explicit_gains(lambda1, lambda0);
   // Inputs chosen so that e = x − z3 visits 0, tiny and negative values.
   const std::array<S, 8> inputs{S(0), S(1), S(-1), tiny<S>(), S(0.25), S(-3), S(0), S(1e-6)};
@@ -121,9 +121,9 @@ TEST_CASE("SuperTwistingFilter: tracks a smooth input with |x''| < lambda0, erro
 TEST_CASE("SuperTwistingFilter: a vector signal gives the scalar result per channel",
           "[filters][super_twisting_filter][vector]") {
   using V = Eigen::Vector2d;
-  SuperTwistingFilter<V> vec;
-  SuperTwistingFilter<double> ch0;
-  SuperTwistingFilter<double> ch1;
+  SuperTwistingFilter<V> vec{1.5, 2};
+  SuperTwistingFilter<double> ch0{1.5, 2};
+  SuperTwistingFilter<double> ch1{1.5, 2};
   constexpr double T = 1e-3;
   for (int k = 0; k < 2000; ++k) {
     const double t = static_cast<double>(k) * T;

@@ -102,8 +102,8 @@ template <hosm::Signal V>
 auto try_fuzzed_eq14(const Parameters<hosm::scalar_of<V>>& p) {
   using S = hosm::scalar_of<V>;
   using Law = decltype(hosm::Linear<V>{S(1)} + hosm::SmoothPI<V>{S(1), S(1)} +
-                       hosm::DisturbanceCompensation{hosm::SuperTwistingObserver<V>{},
-                                                     hosm::paper_filter_cascade<V>()});
+                       hosm::DisturbanceCompensation{hosm::paper::paper_observer<V>(),
+                                                     hosm::paper::paper_filter_cascade<V>()});
   using C = hosm::SampledController<Law>;
   const auto k = hosm::try_make<hosm::Linear<V>>(p.k);
   const auto pi = hosm::try_make<hosm::SmoothPI<V>>(p.alpha1, p.alpha0);
@@ -118,7 +118,7 @@ auto try_fuzzed_eq14(const Parameters<hosm::scalar_of<V>>& p) {
   }
   return hosm::try_make<C>(k.value() + pi.value() +
                                hosm::DisturbanceCompensation{obs.value(),
-                                                             hosm::paper_filter_cascade<V>()},
+                                                             hosm::paper::paper_filter_cascade<V>()},
                            p.T);
 }
 

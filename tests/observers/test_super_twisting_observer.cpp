@@ -55,7 +55,7 @@ struct Run {
 };
 
 Run observe(const KnownSignal& sig, double T, double tf, double threshold) {
-  SuperTwistingObserver<double> observer;
+  SuperTwistingObserver<double> observer{3, 4};
   const auto n = static_cast<std::int64_t>(std::llround(tf / T));
   Run r{0.0, 0.0, true};
   for (std::int64_t k = 0; k < n; ++k) {
@@ -84,7 +84,7 @@ TEMPLATE_TEST_CASE("SuperTwistingObserver: estimate and advance equal the closed
   const S rho1 = S(3);
   const S rho0 = S(4);
   const S T = S(1e-3);
-  SuperTwistingObserver<S> observer;  // the defaults are eq. (15)'s gains
+  SuperTwistingObserver<S> observer{3, 4};  // eq. (15)'s gains
   REQUIRE(observer.rho1() == rho1);
   REQUIRE(observer.rho0() == rho0);
   // (σ_k, u_k) chosen so that e = σ − σ̂ visits 0, tiny and negative values.
@@ -109,7 +109,7 @@ TEMPLATE_TEST_CASE("SuperTwistingObserver: estimate and advance equal the closed
     REQUIRE_THAT(observer.integral(), close_to(w, S(64) * eps, S(4) * eps * T));
   }
   // e = 0 at the first sample: the integral must not have moved on it.
-  SuperTwistingObserver<S> fresh;
+  SuperTwistingObserver<S> fresh{3, 4};
   REQUIRE(fresh.estimate(S(0)) == S(0));
   fresh.advance(S(0), S(0), T);
   REQUIRE(fresh.integral() == S(0));
@@ -123,8 +123,8 @@ TEMPLATE_TEST_CASE("SuperTwistingObserver: estimate and advance equal the closed
 
 TEST_CASE("SuperTwistingObserver: advance integrates f_hat + u with the control it is given",
           "[observers][super_twisting_observer]") {
-  SuperTwistingObserver<double> a;
-  SuperTwistingObserver<double> b;
+  SuperTwistingObserver<double> a{3, 4};
+  SuperTwistingObserver<double> b{3, 4};
   (void)a.estimate(0.3);
   (void)b.estimate(0.3);
   a.advance(0.3, 1.0, 1e-2);
@@ -179,9 +179,9 @@ TEST_CASE("SuperTwistingObserver: fails gracefully when |df/dt| exceeds rho0",
 TEST_CASE("SuperTwistingObserver: a vector signal gives the scalar result per channel",
           "[observers][super_twisting_observer][vector]") {
   using V = Eigen::Vector2d;
-  SuperTwistingObserver<V> vec;
-  SuperTwistingObserver<double> ch0;
-  SuperTwistingObserver<double> ch1;
+  SuperTwistingObserver<V> vec{3, 4};
+  SuperTwistingObserver<double> ch0{3, 4};
+  SuperTwistingObserver<double> ch1{3, 4};
   constexpr double T = 1e-3;
   for (int k = 0; k < 3000; ++k) {
     const double t = static_cast<double>(k) * T;

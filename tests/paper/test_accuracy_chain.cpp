@@ -159,7 +159,7 @@ TEST_CASE("filter stage 1 turns zero-mean chattering of amplitude O(T) into an O
   const std::array<S, 3> pattern{2, -1, -1};
   const S c = 0.5, kappa = 4;
   const auto bias = [&](S T, bool chatter) {
-    hosm::SuperTwistingFilter<S> stage1;  // the paper's lambda1 = 1.5, lambda0 = 2
+    hosm::SuperTwistingFilter<S> stage1{1.5, 2};  // the paper's lambda1 = 1.5, lambda0 = 2
     const auto K = static_cast<std::int64_t>(std::llround(20.0 / T));
     S sum = 0;
     std::int64_t n = 0;

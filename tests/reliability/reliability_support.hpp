@@ -76,7 +76,7 @@ template <Signal V>
 [[nodiscard]] auto eq14_law_with(const Eq14Gains<scalar_of<V>>& g) {
   return Linear<V>{g.k} + SmoothPI<V>{g.alpha1, g.alpha0} +
          DisturbanceCompensation{SuperTwistingObserver<V>{g.rho1, g.rho0},
-                                 paper_filter_cascade<V>()};
+                                 paper::paper_filter_cascade<V>()};
 }
 
 /// Calls `visit(name, value)` for every state of an eq. 14 law (paper::Eq14Law or

@@ -171,9 +171,9 @@ TEMPLATE_TEST_CASE("no state of eq. 14, 18 or 19 holds a subnormal after updates
 TEMPLATE_TEST_CASE("the observer and the filters, used directly, flush their states",
                    "[reliability][subnormal]", float, double) {
   using S = TestType;
-  hosm::SuperTwistingObserver<S> observer;
-  hosm::NonlinearManifoldFilter<S> manifold;
-  hosm::SuperTwistingFilter<S> st;
+  hosm::SuperTwistingObserver<S> observer{3, 4};
+  hosm::NonlinearManifoldFilter<S> manifold{0.2, 10, 5};
+  hosm::SuperTwistingFilter<S> st{1.5, 2};
   for (const S x : subnormals<S>()) {
     INFO("x = " << x);
     (void)observer.estimate(x);

@@ -88,15 +88,9 @@ class FilterCascade {
   Second second_;
 };
 
-/// The cascade of eq. (16) with the paper's gains: SuperTwistingFilter{1.5, 2} then
-/// NonlinearManifoldFilter{0.2, 10, 5}.
+/// The cascade of eq. (16): a SuperTwistingFilter, then a NonlinearManifoldFilter. Its gains
+/// come from design::filter, or the paper's from paper::paper_filter_cascade.
 template <Signal V>
 using PaperFilterCascade = FilterCascade<SuperTwistingFilter<V>, NonlinearManifoldFilter<V>>;
-
-/// The cascade of eq. (16) with the paper's gains (the stages' defaults).
-template <Signal V>
-[[nodiscard]] PaperFilterCascade<V> paper_filter_cascade() {
-  return {SuperTwistingFilter<V>{}, NonlinearManifoldFilter<V>{}};
-}
 
 }  // namespace hosm

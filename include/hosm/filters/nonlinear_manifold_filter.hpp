@@ -31,9 +31,9 @@ class NonlinearManifoldFilter {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
-  /// c, k1, k2 > 0 (defaults eq. 16's 0.2, 10, 5; else std::invalid_argument); `clamp` limits z2 and q.
-  NonlinearManifoldFilter(scalar_type manifold_gain = scalar_type(0.2),
-                          scalar_type k1 = scalar_type(10), scalar_type k2 = scalar_type(5),
+  /// c, k1, k2 > 0 (else std::invalid_argument), required (design::filter); eq. 16's 0.2, 10
+  /// and 5 are in paper::paper_filter_cascade. `clamp` limits z2 and q.
+  NonlinearManifoldFilter(scalar_type manifold_gain, scalar_type k1, scalar_type k2,
                           Clamp clamp = Clamp{})
       : c_(manifold_gain), k1_(k1), k2_(k2), clamp_(clamp) {
     enforce(check(manifold_gain, k1, k2, clamp));

@@ -25,9 +25,10 @@ class SuperTwistingFilter {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
-  /// λ1, λ0 > 0 (defaults eq. 16's 1.5 and 2; else std::invalid_argument); `clamp` limits w.
-  SuperTwistingFilter(scalar_type lambda1 = scalar_type(1.5), scalar_type lambda0 = scalar_type(2),
-                      Clamp clamp = Clamp{})
+  /// λ1, λ0 > 0 (else std::invalid_argument), required: λ0 must exceed the plant's
+  /// sup|d²f̂/dt²| (design::filter); eq. 16's 1.5 and 2 are in paper::paper_filter_cascade.
+  /// `clamp` limits w.
+  SuperTwistingFilter(scalar_type lambda1, scalar_type lambda0, Clamp clamp = Clamp{})
       : lambda1_(lambda1), lambda0_(lambda0), clamp_(clamp) {
     enforce(check(lambda1, lambda0, clamp));
   }

@@ -31,9 +31,9 @@ class SuperTwistingObserver {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
-  /// Gains ρ1, ρ0 > 0 (default eq. 15's 3 and 4; else std::invalid_argument); `clamp` limits w.
-  SuperTwistingObserver(scalar_type rho1 = scalar_type{3}, scalar_type rho0 = scalar_type{4},
-                        Clamp clamp = Clamp{})
+  /// Gains ρ1, ρ0 > 0 (else std::invalid_argument), required: they depend on the plant (ρ0 above
+  /// sup|df/dt|, design::observer); eq. 15's 3 and 4 are paper::paper_observer. `clamp` limits w.
+  SuperTwistingObserver(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }

@@ -25,10 +25,24 @@ namespace hosm::paper {
 template <Signal V>
 using PaperCompensation = DisturbanceCompensation<SuperTwistingObserver<V>, PaperFilterCascade<V>>;
 
+/// The observer of eq. (15) with the paper's gains ρ1 = 3, ρ0 = 4.
+template <Signal V>
+[[nodiscard]] SuperTwistingObserver<V> paper_observer() {
+  return {scalar_of<V>(3), scalar_of<V>(4)};
+}
+
+/// The cascade of eq. (16) with the paper's gains: SuperTwistingFilter{1.5, 2}, then
+/// NonlinearManifoldFilter{0.2, 10, 5}.
+template <Signal V>
+[[nodiscard]] PaperFilterCascade<V> paper_filter_cascade() {
+  using S = scalar_of<V>;
+  return {SuperTwistingFilter<V>{S(1.5), S(2)}, NonlinearManifoldFilter<V>{S(0.2), S(10), S(5)}};
+}
+
 /// The −f̂_smooth term of eqs. (14) and (18): observer (15) and cascade (16).
 template <Signal V>
 [[nodiscard]] PaperCompensation<V> paper_compensation() {
-  return {SuperTwistingObserver<V>{scalar_of<V>(3), scalar_of<V>(4)}, paper_filter_cascade<V>()};
+  return {paper_observer<V>(), paper_filter_cascade<V>()};
 }
 
 /// Eq. (14), Figs. 1–3: u = −10σ − 0.05·sig(σ)^½ − 5·∫sig(σ)^⅓dτ − f̂_smooth.
@@ -104,7 +118,7 @@ template <Signal V>
 [[nodiscard]] auto eq14_no_filter_law() {
   using S = scalar_of<V>;
   return Linear<V>{S(10)} + SmoothPI<V>{S(0.05), S(5)} +
-         ObserverCompensation{SuperTwistingObserver<V>{S(3), S(4)}};
+         ObserverCompensation{paper_observer<V>()};
 }
 
 /// −f̂_smooth with the observer of eq. (15) (ρ1 = 3, ρ0 = 4) and, instead of the cascade (16),

@@ -17,6 +17,7 @@
 #include "hosm/sim/joint_state.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
+#include "hosm/sim/sensor.hpp"
 
 #include "hosm/plants/linear_plant.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"

@@ -39,6 +39,7 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
+#include "hosm/sim/sensor.hpp"
 
 #include <Eigen/Core>
 #include <catch2/catch_template_test_macros.hpp>
@@ -49,6 +50,7 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <new>
 #include <utility>
 #include <vector>
@@ -335,4 +337,20 @@ TEMPLATE_TEST_CASE("the per-channel fault paths allocate nothing", "[allocations
   require_none(a);
   CHECK(statuses == 50);  // 60 samples beyond the range, the first 10 (0.01 s) held
   CHECK(c.law_resets() == 0);
+}
+
+TEMPLATE_TEST_CASE("a loop step through a sensor chain allocates nothing", "[allocations]", float,
+                   double, Eigen::Vector4f, Eigen::Vector4d) {
+  using V = TestType;
+  using S = hosm::scalar_of<V>;
+  // noise, then an encoder's quantization, then a delay of 3 samples (sim/sensor.hpp)
+  const auto sensor = hosm::sensor_chain(hosm::BoundedNoise<V>(S(1e-4), 7),
+                                         hosm::Quantizer<V>(S(1e-5), hosm::QuantizerRounding::floor),
+                                         hosm::SampleDelay<V, 3>{});
+  using Sensor = std::remove_const_t<decltype(sensor)>;
+  using Ctrl = decltype(hosm::paper::eq14<V>(S(1e-3)));
+  check_loop_steps(hosm::SampledDataLoop<hosm::SlidingVariablePlant<V>, Ctrl, hosm::IdealActuator<V>,
+                                         hosm::Euler, Sensor>(
+      hosm::SlidingVariablePlant<V>(hosm::constant_signal<V>(S(1))), hosm::paper::eq14<V>(S(1e-3)),
+      hosm::IdealActuator<V>{}, 100, sensor));
 }

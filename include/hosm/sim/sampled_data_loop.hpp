@@ -2,7 +2,8 @@
 /// @file
 /// The sampled-data loop of the paper's Section VII: a discrete-time controller, a zero-order
 /// hold, an actuator and a continuous plant integrated with N fixed sub-steps per sample.
-/// Equations: `docs/equations.md#sampled-data-loop`, `docs/equations.md#zoh`.
+/// Equations: `docs/equations.md#sampled-data-loop`, `docs/equations.md#zoh`,
+/// `docs/equations.md#sensor`.
 
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/core/concepts.hpp"
@@ -10,6 +11,7 @@
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/joint_state.hpp"
 #include "hosm/sim/loop_settings.hpp"
+#include "hosm/sim/sensor.hpp"
 
 #include <cmath>
 #include <concepts>
@@ -28,7 +30,7 @@ struct LoopSample {
   using scalar_type = typename Loop::scalar_type;
   std::int64_t index;                                ///< k
   scalar_type time;                                  ///< t_k = k·T
-  const typename Loop::output_type& sigma;           ///< σ_k, what the controller saw
+  const typename Loop::output_type& sigma;           ///< σ_k, what the controller saw (the sensor's reading)
   const typename Loop::signal_type& u;               ///< u_k, held on [t_k, t_{k+1})
   typename Loop::plant_input_type u_act;             ///< actuator output at t_k
   /// The plant (its parameters, e.g. a disturbance to evaluate at t_k).
@@ -39,6 +41,9 @@ struct LoopSample {
   const typename Loop::actuator_state_type& actuator_state;
   /// The controller, between output and advance: its cached values belong to sample k.
   const typename Loop::controller_type& controller;
+  /// The plant's true output y_k = plant.output(t_k, x(t_k)), before the sensor (equal to
+  /// `sigma` with the ideal sensor).
+  const typename Loop::output_type& true_output;
 };
 
 /// Observer that records nothing.
@@ -64,9 +69,13 @@ struct NoRecording {
 ///
 /// T comes from the controller (`sample_period()`); N is an integer the user gives, never
 /// derived from a floating-point ratio.
+///
+/// The sensor `Sn` (sim/sensor.hpp) stands between the plant's output and the controller: the
+/// controller sees σ_k = sensor.measure(t_k, plant.output(t_k, x(t_k))), once per sample. The
+/// default IdealSensor passes y_k through unchanged.
 template <Plant P, Controller C, Actuator A = IdealActuator<typename C::signal_type>,
-          class Integ = Euler>
-  requires Integrator<Integ> &&
+          class Integ = Euler, class Sn = IdealSensor>
+  requires Integrator<Integ> && Sensor<Sn, typename P::output_type, typename C::scalar_type> &&
            std::same_as<typename P::output_type, typename C::signal_type> &&
            std::same_as<typename A::input_type, typename C::signal_type> &&
            std::same_as<typename A::output_type, typename P::input_type> &&
@@ -81,6 +90,8 @@ class SampledDataLoop {
   using actuator_type = A;
   /// The sub-step integrator (Euler or RK4).
   using integrator_type = Integ;
+  /// The sensor between the plant's output and the controller.
+  using sensor_type = Sn;
   /// The scalar type shared by plant and controller.
   using scalar_type = typename C::scalar_type;
   /// The controller's signal type (what it outputs, and what it reads as σ).
@@ -98,10 +109,12 @@ class SampledDataLoop {
 
   /// Precondition: check_loop_timing(T, substeps) (sim/loop_settings.hpp: 1 ≤ substeps ≤
   /// 10⁶, T and τ = T/N in the range the scalar type resolves), else std::invalid_argument.
-  SampledDataLoop(P plant, C controller, A actuator, int substeps)
+  /// The sensor defaults to a default-constructed Sn (the ideal sensor).
+  SampledDataLoop(P plant, C controller, A actuator, int substeps, Sn sensor = Sn{})
       : plant_(std::move(plant)),
         controller_(std::move(controller)),
         actuator_(std::move(actuator)),
+        sensor_(std::move(sensor)),
         substeps_(substeps),
         x_{plant_.initial_state(), actuator_.initial_state()} {
     enforce(check_loop_timing(controller_.sample_period(), substeps));
@@ -123,6 +136,12 @@ class SampledDataLoop {
   [[nodiscard]] static ConfigStatus check(const P&, const C& c, const A&, int substeps) noexcept {
     return check_loop_timing(c.sample_period(), substeps);
   }
+  /// The check of the constructor with a sensor, for `try_make` (the sensor was validated when
+  /// it was built).
+  [[nodiscard]] static ConfigStatus check(const P&, const C& c, const A&, int substeps,
+                                          const Sn&) noexcept {
+    return check_loop_timing(c.sample_period(), substeps);
+  }
   /// The check of the ideal-actuator constructor's argument list, for `try_make`.
   [[nodiscard]] static ConfigStatus check(const P&, const C& c, int substeps) noexcept
     requires std::same_as<A, IdealActuator<signal_type>>
@@ -136,10 +155,11 @@ class SampledDataLoop {
   void step(Observer&& observe = Observer{}) {
     const scalar_type T = controller_.sample_period();
     const scalar_type t_k = static_cast<scalar_type>(k_) * T;
-    const output_type sigma = plant_.output(t_k, x_.plant);
+    const output_type y = plant_.output(t_k, x_.plant);
+    const output_type sigma = sensor_.measure(t_k, y);
     const signal_type u = controller_.output(sigma);
     observe(LoopSample<SampledDataLoop>{k_, t_k, sigma, u, actuator_.output(x_.actuator, u),
-                                        plant_, x_.plant, x_.actuator, controller_});
+                                        plant_, x_.plant, x_.actuator, controller_, y});
     controller_.advance(sigma, u);
     hold_and_integrate(u, T);
     ++k_;
@@ -168,10 +188,11 @@ class SampledDataLoop {
     return check_loop_horizon(controller_.sample_period(), substeps_, tf);
   }
 
-  /// Back to t = 0: plant and actuator at their initial states, controller reset.
+  /// Back to t = 0: plant and actuator at their initial states, controller and sensor reset.
   void reset() {
     x_ = state_type{plant_.initial_state(), actuator_.initial_state()};
     controller_.reset();
+    sensor_.reset();
     k_ = 0;
   }
 
@@ -195,6 +216,8 @@ class SampledDataLoop {
   [[nodiscard]] C& controller() noexcept { return controller_; }
   /// The actuator.
   [[nodiscard]] const A& actuator() const noexcept { return actuator_; }
+  /// The sensor.
+  [[nodiscard]] const Sn& sensor() const noexcept { return sensor_; }
 
  private:
   void hold_and_integrate(const signal_type& u_held, scalar_type T) {
@@ -215,6 +238,7 @@ class SampledDataLoop {
   P plant_;
   C controller_;
   A actuator_;
+  Sn sensor_;
   int substeps_;
   state_type x_;
   std::int64_t k_ = 0;
@@ -229,6 +253,16 @@ template <class Integ = Euler, Plant P, Controller C, Actuator A>
                                                         int substeps) {
   return SampledDataLoop<P, C, A, Integ>(std::move(plant), std::move(controller),
                                          std::move(actuator), substeps);
+}
+
+/// `make_loop<Integ>(plant, controller, actuator, substeps, sensor)`: the same with a sensor
+/// between the plant's output and the controller (sim/sensor.hpp).
+template <class Integ = Euler, Plant P, Controller C, Actuator A, class Sn>
+  requires Integrator<Integ> && Sensor<Sn, typename P::output_type, typename C::scalar_type>
+[[nodiscard]] SampledDataLoop<P, C, A, Integ, Sn> make_loop(P plant, C controller, A actuator,
+                                                            int substeps, Sn sensor) {
+  return SampledDataLoop<P, C, A, Integ, Sn>(std::move(plant), std::move(controller),
+                                             std::move(actuator), substeps, std::move(sensor));
 }
 
 /// `make_loop<Integ>(plant, controller, substeps)`: the same with the ideal actuator.

@@ -134,3 +134,11 @@ if(HOSM_BUILD_TESTS AND EXISTS "${PROJECT_SOURCE_DIR}/tests/examples/CMakeLists.
   add_subdirectory("${PROJECT_SOURCE_DIR}/tests/examples"
     "${PROJECT_BINARY_DIR}/tests/examples")
 endif()
+
+# The application examples simulate 10^5 ... 10^6 plant sub-steps per law: built with -O2 even
+# in Debug, so that their ctests (tests/examples) stay affordable in the test preset.
+foreach(hosm_app_example IN ITEMS cascade dc_motor two_link_arm)
+  if(TARGET ${hosm_app_example})
+    target_compile_options(${hosm_app_example} PRIVATE $<$<CONFIG:Debug>:-O2>)
+  endif()
+endforeach()

@@ -72,3 +72,30 @@ if(TARGET design_gains)
     COMMAND design_gains --L1 1 --L2 1 --T 1e-3 --seed 1)
   set_tests_properties(examples_design_gains PROPERTIES LABELS "examples" TIMEOUT 300)
 endif()
+
+# The application examples (issue 15): each one's command-line contract, its claims (the
+# program exits 1 when a claim it prints fails), metrics.csv and, with matplotlib, its
+# figures (run_app_example_test.cmake).
+function(hosm_add_app_example_test program header rows figures size)
+  if(NOT TARGET ${program})
+    return()
+  endif()
+  set(plot_args)
+  if(hosm_paper_python)
+    list(APPEND plot_args "-DPYTHON=${hosm_paper_python}"
+      "-DPLOT_SCRIPT=${PROJECT_SOURCE_DIR}/examples/plot_${program}.py"
+      "-DCHECK_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py"
+      "-DFIGURES=${figures}" "-DFIGURE_SIZE=${size}")
+  endif()
+  add_test(NAME examples_${program}
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:${program}>"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${program}"
+      "-DMETRICS_HEADER=${header}" "-DMETRICS_ROWS=${rows}" "-DRUN_ARGS=${ARGN}"
+      ${plot_args}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_app_example_test.cmake")
+  set_tests_properties(examples_${program} PROPERTIES LABELS "examples" TIMEOUT 600)
+endfunction()
+
+hosm_add_app_example_test(cascade
+  "outer_law,max_abs_speed_error,rms_speed_error,max_abs_current_error,rms_current_error,command_rate_rms,command_rate_hf,actuator_rate_max,actuator_rate_rms,actuator_rate_hf,control_energy"
+  4 "cascade.png" "864x648")

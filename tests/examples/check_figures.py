@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """Check the figures of examples/plot_paper.py (ctest examples_figures).
 
-    check_figures.py DIR
+    check_figures.py DIR [--size WxH NAME.png ...]
 
 Every one of fig1.png ... fig9.png, accuracy_order.png and accuracy_order_asymptotic.png must exist in DIR, be a PNG image of
 the size plot_paper.py draws (700 x 420 pixels), and not be blank: enough of it differs from the
 white background, and the plotted data (coloured, non-grey pixels) covers a real part of it.
 Exits 0 when all pass, 1 otherwise, printing one line per figure.
+
+With --size WxH and names (the application examples' figures, e.g. cascade.png), those figures
+are checked the same way at that size instead.
 """
 
 import os
@@ -21,7 +24,7 @@ WIDTH, HEIGHT = 700, 420
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def check(path):
+def check(path, width=WIDTH, height=HEIGHT):
     """A list of problems with one figure (empty when it is fine)."""
     if not os.path.exists(path):
         return ["missing"]
@@ -35,8 +38,8 @@ def check(path):
     if size > 250_000:
         problems.append(f"{size} bytes, too large to commit")
     img = mpimg.imread(path)
-    if img.shape[0] != HEIGHT or img.shape[1] != WIDTH:
-        problems.append(f"size {img.shape[1]}x{img.shape[0]}, expected {WIDTH}x{HEIGHT}")
+    if img.shape[0] != height or img.shape[1] != width:
+        problems.append(f"size {img.shape[1]}x{img.shape[0]}, expected {width}x{height}")
     rgb = img[:, :, :3].astype(float)
     ink = np.any(rgb < 0.95, axis=2).mean()  # anything not (near) white
     spread = rgb.max(axis=2) - rgb.min(axis=2)
@@ -49,12 +52,20 @@ def check(path):
 
 
 def main():
-    if len(sys.argv) != 2:
+    names, width, height = NAMES, WIDTH, HEIGHT
+    if len(sys.argv) >= 5 and sys.argv[2] == "--size":
+        try:
+            width, height = (int(v) for v in sys.argv[3].split("x"))
+        except ValueError:
+            print(__doc__)
+            return 2
+        names = sys.argv[4:]
+    elif len(sys.argv) != 2:
         print(__doc__)
         return 2
     failed = 0
-    for name in NAMES:
-        problems = check(os.path.join(sys.argv[1], name))
+    for name in names:
+        problems = check(os.path.join(sys.argv[1], name), width, height)
         print(f"check_figures.py: {name}: {'ok' if not problems else '; '.join(problems)}")
         failed += bool(problems)
     return 1 if failed else 0

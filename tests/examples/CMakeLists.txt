@@ -99,3 +99,6 @@ endfunction()
 hosm_add_app_example_test(cascade
   "outer_law,max_abs_speed_error,rms_speed_error,max_abs_current_error,rms_current_error,command_rate_rms,command_rate_hf,actuator_rate_max,actuator_rate_rms,actuator_rate_hf,control_energy"
   4 "cascade.png" "864x648")
+hosm_add_app_example_test(dc_motor
+  "law,max_abs_error,rms_error,current_ripple_rms,max_abs_current,chattering_hf,mean_abs_dudot_change"
+  5 "dc_motor.png" "768x576")

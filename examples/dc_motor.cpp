@@ -20,7 +20,7 @@
 // |i*| ≤ 3 A. Controller: u = i* = b⁻¹·v with b = K_t/J (hosm::with_input_gain); σ̂ = ż1 − θ̇_ref
 // + c·(θ_k − θ_ref), c = 20 s⁻¹, z1 from a LevantDifferentiator of order 1 with L = 200 rad/s².
 //
-// Writes DIR/metrics.csv (one row per law) and DIR/dc_motor_traces.csv (every 2nd sample);
+// Writes DIR/metrics.csv (one row per law) and DIR/dc_motor_traces.csv (every sample);
 // examples/plot_dc_motor.py draws DIR/dc_motor.png. Prints the claims (the order of the laws
 // as measured); exit status 1 if one fails.
 
@@ -270,7 +270,7 @@ int run(const Options& o, Sensor sensor) {
     ex::OutputFile f(staged.path("dc_motor_traces.csv"));
     std::fprintf(f.get(), "law,t,theta,theta_ref,error,current,current_cmd,sigma_hat\n");
     for (const auto& [name, tr] : runs)
-      for (std::size_t k = 0; k < tr.t.size(); k += 2)
+      for (std::size_t k = 0; k < tr.t.size(); ++k)
         std::fprintf(f.get(), "%s,%.4f,%.7g,%.7g,%.4e,%.5g,%.5g,%.4e\n", name.c_str(), tr.t[k],
                      tr.theta[k], std::sin(2 * tr.t[k]), tr.error[k], tr.current[k], tr.i_cmd[k],
                      tr.sigma_hat[k]);

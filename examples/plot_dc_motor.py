@@ -5,7 +5,7 @@
 
 reads DIR/dc_motor_traces.csv and DIR/metrics.csv (written by dc_motor --out DIR) and writes
 FIGDIR/dc_motor.png (FIGDIR defaults to DIR): the position against its reference and the
-tracking error over the whole run (states, errors), then over a 100 ms window the armature
+tracking error over the whole run (states, errors), then over a 50 ms window the armature
 current, the current command (control) and its rate (control rate). Needs matplotlib (on
 Debian: the system /usr/bin/python3 with python3-matplotlib).
 """
@@ -51,7 +51,7 @@ def main() -> int:
 
     tf = max(max(r["t"]) for r in runs.values())
     w0 = 0.7 * tf
-    w1 = w0 + 0.1
+    w1 = w0 + 0.05
     fig, axes = plt.subplots(3, 2, figsize=(12, 9))
     (a_state, a_err), (a_cur, a_cmd), (a_sig, a_rate) = axes
     first = next(iter(runs.values()))

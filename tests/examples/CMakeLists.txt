@@ -102,3 +102,6 @@ hosm_add_app_example_test(cascade
 hosm_add_app_example_test(dc_motor
   "law,max_abs_error,rms_error,current_ripple_rms,max_abs_current,chattering_hf,mean_abs_dudot_change"
   5 "dc_motor.png" "768x576")
+hosm_add_app_example_test(two_link_arm
+  "law,max_abs_error_1,max_abs_error_2,rms_error_1,rms_error_2,torque_hf_1,torque_hf_2,torque_dudot_1,torque_dudot_2,prefault_max_error_1,prefault_max_error_2,fault_max_error_1,fault_max_error_2,recovery_time_1,faults_1,faults_2"
+  3 "two_link_arm.png" "768x576")

@@ -1,11 +1,12 @@
 // cascade: the paper's motivation, measured. A two-time-scale cascade on a DC motor: an outer
 // speed loop computes a virtual control, the current command i*, from its sliding variable;
 // an inner current loop tracks i* with its own sliding-mode controller, using di*/dt taken
-// numerically at the sample rate (the paper, Section I: the inner loop needs the derivative
-// of the outer loop's command); an actuator like eq. (17), the voltage amplifier
+// numerically at the outer sample rate (the paper, Section I: the inner loop needs the
+// derivative of the outer loop's command); an actuator like eq. (17), the voltage amplifier
 // (μ·s + 1)⁻², sits under the inner loop. The outer loop runs under the smooth law of eq. 14's
-// structure and under super-twisting (eq. 19's structure); the inner loop, the gains design
-// and everything else are the same.
+// structure and under super-twisting (eq. 19's structure), both from one hosm::design, and
+// again with both laws' sig(σ)^½ gain set to the paper's proportion α1 = 0.01·α0; the inner
+// loop and everything else are the same in the four runs.
 //
 //   cascade [--out DIR] [--tf SECONDS]
 //
@@ -14,19 +15,21 @@
 //   R = 3.2 Ω, L = 8.6e-3 H, K_e = 0.1 V·s/rad, K_t = 3.3e-3 N·m/A, J = 32e-6 kg·m²,
 //   B = 128e-6 N·m·s (τ_e = L/R = 2.7 ms; B/J = 4 s⁻¹).
 // Load torque τ_L(t) = 0.5e-3 + 0.3e-3·sin 3t N·m; reference ω_ref(t) = 50 + 20·sin 2t rad/s.
-// Sample period T = 1e-4 s for both loops (a 10 kHz drive), actuator μ = 2e-4 s, RK4 with
-// 4 sub-steps per sample; command limits |i*| ≤ 10 A and |V| ≤ 48 V applied between the two
-// phases (so each observer sees what was applied).
+// Inner loop at T = 1e-4 s, outer loop at T_o = 10·T = 1 ms, actuator μ = 2e-4 s, RK4 with 4
+// sub-steps per inner sample; command limits |i*| ≤ 10 A and |V| ≤ 48 V applied between the
+// two phases (so each observer sees what was applied).
 //
 // Outer loop: σ_o = ω − ω_ref, dσ_o/dt = b_o·i* + â_o + f_o with b_o = K_t/J, the known drift
 // â_o = −(B/J)·ω − dω_ref/dt, and f_o = −τ_L/J + b_o·(i − i*) unknown (hosm::with_input_gain).
-// Inner loop: σ_i = i − i*_k, dσ_i/dt = b_i·V + â_i + f_i with b_i = 1/L and
-// â_i = −(R·i + K_e·ω)/L − (i*_k − i*_{k−1})/T: the command's derivative, numerically.
+// Inner loop: σ_i = i − i*_ref, i*_ref = i*_k + (t − t_k)·di*/dt (first-order hold),
+// dσ_i/dt = b_i·V + â_i + f_i with b_i = 1/L and â_i = −(R·i + K_e·ω)/L − di*/dt, where
+// di*/dt = (i*_k − i*_{k−1})/T_o: the command's derivative, numerically.
 //
-// Writes DIR/metrics.csv (one row per outer law), DIR/cascade_traces.csv (every 5th sample)
-// and, with examples/plot_cascade.py, DIR/cascade.png. Prints the claims (the paper's
-// direction): with the smooth outer law, di*/dt and the actuator's rate carry less energy
-// above 50 Hz, and the outer accuracy is of the same order. Exit status 1 if a claim fails.
+// Writes DIR/metrics.csv (one row per outer law), DIR/cascade_traces.csv (every 5th inner
+// sample) and, with examples/plot_cascade.py, DIR/cascade.png. Prints six claims, the findings
+// as measured (README, 'cascade'): with the designed gains the smooth outer law is not
+// smoother than super-twisting; with the small sqrt gain it is, at the same order of outer
+// accuracy. Exit status 1 if a claim fails.
 
 #include "app_support.hpp"
 

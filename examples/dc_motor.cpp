@@ -131,11 +131,13 @@ double ripple_tail(const std::vector<double>& x, std::size_t window) {
   const std::size_t first = x.size() - h.size();
   double s = 0;
   std::size_t n = 0;
+  const std::size_t half = window / 2;  // the average spans 2·half + 1 samples
+  const auto span = static_cast<double>(2 * half + 1);
   for (std::size_t k = first; k < x.size(); ++k) {
-    if (k < window / 2 || k + window / 2 >= x.size()) continue;
+    if (k < half || k + half >= x.size()) continue;
     double mean = 0;
-    for (std::size_t j = k - window / 2; j <= k + window / 2; ++j) mean += x[j];
-    mean /= static_cast<double>(window / 2 * 2 + 1);
+    for (std::size_t j = k - half; j <= k + half; ++j) mean += x[j];
+    mean /= span;
     s += (x[k] - mean) * (x[k] - mean);
     ++n;
   }

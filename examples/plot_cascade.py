@@ -76,7 +76,7 @@ def main() -> int:
     a_current.set_title("error: inner loop i − i*_ref [A]")
     a_cmd.set_title("command derivative di*/dt [A/s] (outer rate)")
     a_v.set_title("control: amplifier output V_act [V]")
-    a_vrate.set_title("control rate: dV_act/dt [V/s]")
+    a_vrate.set_title("control rate: dV_act/dt [V/s] (every 5th inner sample)")
     for ax in axes.ravel():
         ax.grid(True, linewidth=0.3)
         ax.legend(fontsize=7, loc="upper right")

@@ -271,10 +271,11 @@ int run(const Options& o) {
   for (auto& d : dsq) d.alpha1 = d.alpha0 * (0.05 / 5.0);
   std::printf("two_link_arm: T = %g s, tf = %g s, model error %g %%; hosm::design per joint:\n",
               T, o.tf, 100 * (1 - model_scale));
-  for (int i = 0; i < 2; ++i)
-    std::printf("  joint %d (L0 = %g, L1 = %g, L2 = %g): smooth k = %.3g, alpha1 = alpha0 = %.3g, "
+  for (std::size_t i = 0; i < 2; ++i)
+    std::printf("  joint %zu (L0 = %g, L1 = %g, L2 = %g): smooth k = %.3g, alpha1 = alpha0 = %.3g, "
                 "observer rho1 = %.3g, rho0 = %.3g; super-twisting rho1 = %.3g, rho0 = %.3g\n",
-                i + 1, joint_bounds(i).L0, joint_bounds(i).L1, joint_bounds(i).L2, ds[i].k,
+                i + 1, joint_bounds(static_cast<int>(i)).L0, joint_bounds(static_cast<int>(i)).L1,
+                joint_bounds(static_cast<int>(i)).L2, ds[i].k,
                 ds[i].alpha1, ds[i].observer.rho1, ds[i].observer.rho0, dst[i].rho1,
                 dst[i].rho0);
   const auto ctl = [](const auto& d) { return hosm::sampled(d.template make_law<double>(), T); };

@@ -287,3 +287,21 @@ TEST_CASE("bad sensor settings are rejected naming the parameter", "[sensor]") {
   CHECK_FALSE(hosm::try_make<hosm::Quantizer<double>>(-2.0).ok());
   CHECK(hosm::try_make<hosm::BoundedNoise<double>>(0.5, std::uint64_t{3}).ok());
 }
+
+TEST_CASE("a loop with a sensor is built by try_make and rejects bad sub-steps", "[sensor]") {
+  using C = decltype(hosm::paper::eq14<double>(1e-3));
+  using Sn = hosm::SensorChain<hosm::Quantizer<double>, hosm::SampleDelay<double, 2>>;
+  using Loop = hosm::SampledDataLoop<hosm::SlidingVariablePlant<double>, C,
+                                     hosm::IdealActuator<double>, hosm::Euler, Sn>;
+  const Sn sensor(hosm::Quantizer<double>(1e-6), hosm::SampleDelay<double, 2>{});
+  const auto good = hosm::try_make<Loop>(hosm::SlidingVariablePlant<double>(1.0),
+                                         hosm::paper::eq14<double>(1e-3),
+                                         hosm::IdealActuator<double>{}, 10, sensor);
+  REQUIRE(good.ok());
+  CHECK(good.value().sensor().part<0>().step() == 1e-6);
+  const auto bad = hosm::try_make<Loop>(hosm::SlidingVariablePlant<double>(1.0),
+                                        hosm::paper::eq14<double>(1e-3),
+                                        hosm::IdealActuator<double>{}, 0, sensor);
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.error().message(), ContainsSubstring("substeps"));
+}

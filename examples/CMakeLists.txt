@@ -127,6 +127,33 @@ add_custom_target(paper_docs
 add_dependencies(paper_docs paper_run)
 
 # ---------------------------------------------------------------------------
+# apps_docs: run the application examples (cascade, dc_motor, two_link_arm) into
+# <build>/apps-output/<name>, plot them, and copy the figures the README shows into
+# docs/figures/ (commit them after looking at them). Not part of `all`; needs the
+# plotting Python found above. A failed claim (exit status 1) stops the target.
+#
+#   cmake --build --preset paper --target apps_docs
+# ---------------------------------------------------------------------------
+if(hosm_paper_python)
+  set(hosm_apps_commands)
+  foreach(hosm_app IN ITEMS cascade dc_motor two_link_arm)
+    if(TARGET ${hosm_app})
+      set(hosm_app_out "${PROJECT_BINARY_DIR}/apps-output/${hosm_app}")
+      list(APPEND hosm_apps_commands
+        COMMAND ${hosm_app} --out "${hosm_app_out}"
+        COMMAND "${CMAKE_COMMAND}" -E env MPLBACKEND=Agg "${hosm_paper_python}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/plot_${hosm_app}.py" --out "${hosm_app_out}"
+        COMMAND "${CMAKE_COMMAND}" -E copy "${hosm_app_out}/${hosm_app}.png"
+          "${PROJECT_SOURCE_DIR}/docs/figures/")
+    endif()
+  endforeach()
+  add_custom_target(apps_docs ${hosm_apps_commands}
+    USES_TERMINAL
+    VERBATIM
+    COMMENT "Running the application examples and copying their figures into docs/figures")
+endif()
+
+# ---------------------------------------------------------------------------
 # Tests of these examples (tests/examples/): registered here, once the example
 # targets and the plotting Python (hosm_paper_python) above are known.
 # ---------------------------------------------------------------------------

@@ -262,13 +262,7 @@ int run_asymptotic(const Options& o, ex::StagedOutput& staged) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ex::run_main(program, [&] {
-    bool help = false;
-    const Options o = parse(argc, argv, help);
-    if (help) {
-      print_help();
-      return 0;
-    }
+  return ex::run_main(program, argc, argv, parse, print_help, [](const Options& o) {
     ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
     warn_stability();
     int status = o.rk4 ? run<hosm::RK4>(o, staged) : run<hosm::Euler>(o, staged);

@@ -337,13 +337,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ex::run_main(program, [&] {
-    bool help = false;
-    const Options o = parse(argc, argv, help);
-    if (help) {
-      print_help();
-      return 0;
-    }
-    return run(o);
-  });
+  return ex::run_main(program, argc, argv, parse, print_help, run);
 }

@@ -278,6 +278,23 @@ inline void require_run_size(double samples, int substeps, const std::string& wh
   }
 }
 
+/// main() of an example with options, as run_main: `parse(argc, argv, help)` reads the command
+/// line into the example's Options; on --help it calls `print_help()` and returns 0, else it
+/// returns `run(options)`.
+template <class Parse, class PrintHelp, class Run>
+[[nodiscard]] int run_main(const char* program, int argc, char** argv, Parse parse,
+                           PrintHelp print_help, Run run) {
+  return run_main(program, [&] {
+    bool help = false;
+    const auto options = parse(argc, argv, help);
+    if (help) {
+      print_help();
+      return 0;
+    }
+    return run(options);
+  });
+}
+
 /// "cannot <what> '<path>': <OS error>" as an IoError.
 [[noreturn]] inline void io_failure(const std::string& what, const std::filesystem::path& p,
                                     int error) {

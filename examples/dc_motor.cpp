@@ -287,13 +287,7 @@ int run(const Options& o, Sensor sensor) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ex::run_main(program, [&] {
-    bool help = false;
-    const Options o = parse(argc, argv, help);
-    if (help) {
-      print_help();
-      return 0;
-    }
+  return ex::run_main(program, argc, argv, parse, print_help, [](const Options& o) {
     return o.ideal_sensor ? run(o, hosm::IdealSensor{}) : run(o, encoder());
   });
 }

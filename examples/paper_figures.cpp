@@ -249,13 +249,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ex::run_main(program, [&] {
-    bool help = false;
-    const Options o = parse(argc, argv, help);
-    if (help) {
-      print_help();
-      return 0;
-    }
+  return ex::run_main(program, argc, argv, parse, print_help, [](const Options& o) {
     validate(o);
     warn_stability(o);
     return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);

@@ -13,6 +13,7 @@
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
+#include "hosm/sim/csv_recorder.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/joint_state.hpp"
 #include "hosm/sim/rk4.hpp"

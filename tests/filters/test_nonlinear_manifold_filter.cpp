@@ -77,7 +77,7 @@ TEMPLATE_TEST_CASE("NonlinearManifoldFilter: output and states equal the closed 
   const S k1 = S(10);
   const S k2 = S(5);
   const S T = S(1e-2);
-  NonlinearManifoldFilter<S> filter{0.2, 10, 5};
+  NonlinearManifoldFilter<S> filter{S(0.2), 10, 5};
   NonlinearManifoldFilter<S> explicit_gains(c, k1, k2);
   const std::array<S, 9> inputs{S(0), S(1), S(-0.5), tiny<S>(), S(2), S(-2), S(0), S(1e-6),
                                 -tiny<S>()};

@@ -172,7 +172,7 @@ TEMPLATE_TEST_CASE("the observer and the filters, used directly, flush their sta
                    "[reliability][subnormal]", float, double) {
   using S = TestType;
   hosm::SuperTwistingObserver<S> observer{3, 4};
-  hosm::NonlinearManifoldFilter<S> manifold{0.2, 10, 5};
+  hosm::NonlinearManifoldFilter<S> manifold{S(0.2), 10, 5};
   hosm::SuperTwistingFilter<S> st{1.5, 2};
   for (const S x : subnormals<S>()) {
     INFO("x = " << x);

@@ -27,6 +27,8 @@ static_assert(Complete<hosm::Sample<double>>);                             // sa
 static_assert(Complete<hosm::Euler>);                                      // euler.hpp
 static_assert(Complete<hosm::RK4>);                                        // rk4.hpp
 static_assert(Complete<hosm::JointState<double, hosm::NoState>>);          // joint_state.hpp
+static_assert(Complete<hosm::IdealSensor>);                                // sensor.hpp
+static_assert(Complete<hosm::RecorderColumn<int>>);                        // csv_recorder.hpp
 // plants/, actuators/
 static_assert(Complete<hosm::LinearPlant<double>>);                        // linear_plant.hpp
 static_assert(Complete<hosm::SlidingVariablePlant<double>>);               // sliding_variable_plant.hpp

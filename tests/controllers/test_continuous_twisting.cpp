@@ -128,8 +128,9 @@ TEST_CASE("ContinuousTwisting: converges on the paper's plant (integrated, with 
   // the residual chattering sets the max, and it moves with the last bits of exp/sin (x86-64
   // Debug: max ratio 1 ms → 0.5 ms 3.15; aarch64 -O3: 2.31). The RMS ratios measured over
   // 2 ms → 0.5 ms: 5.27 (x86-64, -O0 and -O2 alike), 3.98 (aarch64 -O3 -ffp-contract=off).
-  // The accuracy flattens below T = 0.5 ms (RMS 1.1·10⁻⁶ at 0.25 ms on both): the
-  // differentiator's L = 10 sets that floor, not the sample period.
+  // The accuracy flattens below T = 0.5 ms (RMS 1.1·10⁻⁶ at 0.25 ms on both). Not from the
+  // differentiator's L: L = 30 gives the same 1.1·10⁻⁶ at 0.25 ms (L = 3 does not converge,
+  // RMS 6·10⁻³); the cause is not found.
   const double a1 = hosm::analysis::max_abs_second_half(paper_sigma(law(), 1e-3));
   CAPTURE(a1);
   REQUIRE(a1 < 5e-5);

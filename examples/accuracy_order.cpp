@@ -95,10 +95,7 @@ Options parse(int argc, char** argv, bool& help) {
                            {"help", "asymptotic-full", "no-asymptotic"});
   Options o;
   help = cl.has("help");
-  if (const auto v = cl.last("out")) {
-    if (v->empty()) throw ex::UsageError{"--out must not be empty"};
-    o.out = *v;
-  }
+  if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
   if (const auto v = cl.last("integrator")) {
     if (*v == "rk4") {
       o.rk4 = true;

@@ -205,6 +205,12 @@ class CommandLine {
   throw UsageError{dashed(option) + " must be a finite decimal number, got " + quote_arg(text)};
 }
 
+/// The value of --out as a directory path: not empty.
+[[nodiscard]] inline std::filesystem::path parse_out_dir(const std::string& text) {
+  if (text.empty()) throw UsageError{"--out must not be empty"};
+  return text;
+}
+
 /// A finite number > 0.
 [[nodiscard]] inline double parse_positive(std::string_view option, const std::string& text) {
   const double v = parse_finite(option, text);

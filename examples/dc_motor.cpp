@@ -155,10 +155,7 @@ Options parse(int argc, char** argv, bool& help) {
   help = cl.has("help");
   Options o;
   o.ideal_sensor = cl.has("ideal-sensor");
-  if (auto v = cl.last("out")) {
-    if (v->empty()) throw ex::UsageError{"--out must not be empty"};
-    o.out = *v;
-  }
+  if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
   if (auto v = cl.last("tf")) {
     o.tf = ex::parse_positive("tf", *v);
     if (o.tf < 4 || o.tf > 200)

@@ -154,10 +154,7 @@ Options parse(int argc, char** argv, bool& help) {
   const ex::CommandLine cl(argc, argv, {"out", "tf", "T"}, {"help"});
   help = cl.has("help");
   Options o;
-  if (auto v = cl.last("out")) {
-    if (v->empty()) throw ex::UsageError{"--out must not be empty"};
-    o.out = *v;
-  }
+  if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
   if (auto v = cl.last("tf")) o.tf = ex::parse_positive("tf", *v);
   if (auto v = cl.last("T")) {
     o.T = ex::parse_positive("T", *v);

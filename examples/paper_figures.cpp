@@ -79,10 +79,7 @@ Options parse(int argc, char** argv, bool& help) {
                            {"help"});
   Options o;
   help = cl.has("help");
-  if (const auto v = cl.last("out")) {
-    if (v->empty()) throw ex::UsageError{"--out must not be empty"};
-    o.out = *v;
-  }
+  if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
   for (const std::string& name : cl.all("scenario")) {
     const auto s = hp::scenario_from_name(name);
     bool is_paper = false;  // first_order and the accuracy-order variants are not figures

@@ -176,9 +176,14 @@ TEMPLATE_TEST_CASE("channel-wise versions equal the scalar ones channel by chann
     }
   }
 
-  const V1 one = V1::Constant(S(-27));
-  CHECK(hosm::sig_third(one)[0] == hosm::sig_third(S(-27)));
-  CHECK(hosm::sig(one, S(2) / S(3))[0] == hosm::sig_two_thirds(S(-27)));
+  // −27 through a volatile, so that neither side is constant-folded: at -O1 and above GCC folds
+  // cbrt(−27) to −3 exactly (correctly rounded), while glibc's cbrt returns
+  // −3.0000000000000004 for double, and the two sides would then differ by the compiler alone.
+  volatile S minus_27 = S(-27);
+  const S x = minus_27;
+  const V1 one = V1::Constant(x);
+  CHECK(hosm::sig_third(one)[0] == hosm::sig_third(x));
+  CHECK(hosm::sig(one, S(2) / S(3))[0] == hosm::sig_two_thirds(x));
   CHECK(hosm::sign(one)[0] == S(-1));
 }
 

@@ -121,6 +121,15 @@ TEST_CASE("check_stability reports a linear gain with k*T >= 2, and accepts the 
   const auto overshoot = hosm::check_stability(hosm::Linear<double>(10.0), 0.15);
   REQUIRE(overshoot.warnings.size() == 1);
   CHECK_THAT(overshoot.warnings.front(), ContainsSubstring("overshoots"));
+  // The edges, with k*T exact in binary: k*T = 2 is unstable (|1 - k*T| = 1 never decays),
+  // k*T = 1 overshoots, just below 1 is silent.
+  const auto at_two = hosm::check_stability(hosm::Linear<double>(4.0), 0.5);
+  REQUIRE(at_two.warnings.size() == 1);
+  CHECK_THAT(at_two.warnings.front(), ContainsSubstring("unstable"));
+  const auto at_one = hosm::check_stability(hosm::Linear<double>(2.0), 0.5);
+  REQUIRE(at_one.warnings.size() == 1);
+  CHECK_THAT(at_one.warnings.front(), ContainsSubstring("overshoots"));
+  CHECK(hosm::check_stability(hosm::Linear<double>(1.75), 0.5).stable());
   // The controller overload uses the controller's own period; and nothing is rejected.
   const auto c = hosm::sampled(hosm::Linear<double>(1e6), 1e-3);
   CHECK_FALSE(hosm::check_stability(c).stable());

@@ -10,43 +10,24 @@ rate (control rate), the last two over a 50 ms window. Needs matplotlib (on Debi
 system /usr/bin/python3 with python3-matplotlib).
 """
 
-import argparse
-import csv
 import os
 import sys
-from collections import OrderedDict
+
+import plot_support
 
 COLOURS = {"smooth_design": "tab:blue", "super_twisting_design": "tab:red",
            "smooth_small_sqrt": "tab:green", "super_twisting_small_sqrt": "tab:orange"}
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="directory written by cascade")
-    parser.add_argument("--figures", help="where to write cascade.png (default: --out)")
-    args = parser.parse_args()
-    figures = args.figures or args.out
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_cascade.py: matplotlib is not installed "
-              "(apt-get install python3-matplotlib, or pip install matplotlib)", file=sys.stderr)
+    out, figures = plot_support.parse_args(__doc__, "cascade")
+    plt = plot_support.pyplot("plot_cascade.py")
+    if plt is None:
         return 1
 
-    runs = OrderedDict()
-    with open(os.path.join(args.out, "cascade_traces.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            r = runs.setdefault(row["outer_law"], {k: [] for k in row if k != "outer_law"})
-            for k, v in row.items():
-                if k != "outer_law":
-                    r[k].append(float(v))
-    metrics = {}
-    with open(os.path.join(args.out, "metrics.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            metrics[row["outer_law"]] = row
+    runs = plot_support.read_runs(os.path.join(out, "cascade_traces.csv"), ("outer_law",),
+                                  lambda row: row["outer_law"])
+    metrics = plot_support.read_metrics(os.path.join(out, "metrics.csv"), "outer_law")
 
     tf = max(max(r["t"]) for r in runs.values())
     w0 = 0.6 * tf
@@ -77,19 +58,10 @@ def main() -> int:
     a_cmd.set_title("command derivative di*/dt [A/s] (outer rate)")
     a_v.set_title("control: amplifier output V_act [V]")
     a_vrate.set_title("control rate: dV_act/dt [V/s] (every 5th inner sample)")
-    for ax in axes.ravel():
-        ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=7, loc="upper right")
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
-    fig.suptitle("cascade: speed loop (outer, 1 ms) over current loop (inner, 0.1 ms), "
-                 "amplifier (μs + 1)⁻², μ = 0.2 ms", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
-    os.makedirs(figures, exist_ok=True)
-    path = os.path.join(figures, "cascade.png")
-    fig.savefig(path, dpi=72)
-    print(f"plot_cascade.py: wrote {path}")
-    return 0
+    title = ("cascade: speed loop (outer, 1 ms) over current loop (inner, 0.1 ms), "
+             "amplifier (μs + 1)⁻², μ = 0.2 ms")
+    return plot_support.finish(fig, axes, title, figures, "cascade", "plot_cascade.py", dpi=72,
+                               legend_size=7)
 
 
 if __name__ == "__main__":

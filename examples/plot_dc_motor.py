@@ -10,11 +10,10 @@ current, the current command (control) and its rate (control rate). Needs matplo
 Debian: the system /usr/bin/python3 with python3-matplotlib).
 """
 
-import argparse
-import csv
 import os
 import sys
-from collections import OrderedDict
+
+import plot_support
 
 COLOURS = {"smooth_eq14": "tab:blue", "smooth_eq14_small_sqrt": "tab:green",
            "super_twisting": "tab:red", "boundary_layer": "tab:purple",
@@ -22,32 +21,14 @@ COLOURS = {"smooth_eq14": "tab:blue", "smooth_eq14_small_sqrt": "tab:green",
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="directory written by dc_motor")
-    parser.add_argument("--figures", help="where to write dc_motor.png (default: --out)")
-    args = parser.parse_args()
-    figures = args.figures or args.out
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_dc_motor.py: matplotlib is not installed "
-              "(apt-get install python3-matplotlib, or pip install matplotlib)", file=sys.stderr)
+    out, figures = plot_support.parse_args(__doc__, "dc_motor")
+    plt = plot_support.pyplot("plot_dc_motor.py")
+    if plt is None:
         return 1
 
-    runs = OrderedDict()
-    with open(os.path.join(args.out, "dc_motor_traces.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            r = runs.setdefault(row["law"], {k: [] for k in row if k != "law"})
-            for k, v in row.items():
-                if k != "law":
-                    r[k].append(float(v))
-    metrics = {}
-    with open(os.path.join(args.out, "metrics.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            metrics[row["law"]] = row
+    runs = plot_support.read_runs(os.path.join(out, "dc_motor_traces.csv"), ("law",),
+                                  lambda row: row["law"])
+    metrics = plot_support.read_metrics(os.path.join(out, "metrics.csv"), "law")
 
     tf = max(max(r["t"]) for r in runs.values())
     w0 = 0.7 * tf
@@ -79,19 +60,9 @@ def main() -> int:
     a_cmd.set_title("control: current command i* (applied) [A]")
     a_sig.set_title("σ̂ = ż1 − θ̇_ref + 20·(θ_k − θ_ref) [rad/s]")
     a_rate.set_title("control rate: di*/dt [A/s]")
-    for ax in axes.ravel():
-        ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=6, loc="upper right")
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
-    fig.suptitle("dc_motor: position servo from a 2^16-count encoder, T = 1 ms, |i*| ≤ 3 A",
-                 fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
-    os.makedirs(figures, exist_ok=True)
-    path = os.path.join(figures, "dc_motor.png")
-    fig.savefig(path, dpi=64)
-    print(f"plot_dc_motor.py: wrote {path}")
-    return 0
+    title = ("dc_motor: position servo from a 2^16-count encoder, T = 1 ms, |i*| ≤ 3 A")
+    return plot_support.finish(fig, axes, title, figures, "dc_motor", "plot_dc_motor.py", dpi=64,
+                               legend_size=6)
 
 
 if __name__ == "__main__":

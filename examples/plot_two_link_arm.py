@@ -10,44 +10,24 @@ a 50 ms window of the fault-free run (control) and their rate (control rate). Ne
 (on Debian: the system /usr/bin/python3 with python3-matplotlib).
 """
 
-import argparse
-import csv
 import os
 import sys
-from collections import OrderedDict
+
+import plot_support
 
 COLOURS = {"smooth_eq14": "tab:blue", "smooth_eq14_small_sqrt": "tab:green",
            "super_twisting": "tab:red"}
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="directory written by two_link_arm")
-    parser.add_argument("--figures", help="where to write two_link_arm.png (default: --out)")
-    args = parser.parse_args()
-    figures = args.figures or args.out
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_two_link_arm.py: matplotlib is not installed "
-              "(apt-get install python3-matplotlib, or pip install matplotlib)", file=sys.stderr)
+    out, figures = plot_support.parse_args(__doc__, "two_link_arm")
+    plt = plot_support.pyplot("plot_two_link_arm.py")
+    if plt is None:
         return 1
 
-    runs = OrderedDict()  # (law, fault) -> columns
-    with open(os.path.join(args.out, "two_link_arm_traces.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            key = (row["law"], row["fault"] == "1")
-            r = runs.setdefault(key, {k: [] for k in row if k not in ("law", "fault")})
-            for k, v in row.items():
-                if k not in ("law", "fault"):
-                    r[k].append(float(v))
-    metrics = {}
-    with open(os.path.join(args.out, "metrics.csv"), newline="") as f:
-        for row in csv.DictReader(f):
-            metrics[row["law"]] = row
+    runs = plot_support.read_runs(os.path.join(out, "two_link_arm_traces.csv"), ("law", "fault"),
+                                  lambda row: (row["law"], row["fault"] == "1"))  # (law, fault)
+    metrics = plot_support.read_metrics(os.path.join(out, "metrics.csv"), "law")
 
     tf = max(max(r["t"]) for r in runs.values())
     w0 = 0.8 * tf
@@ -87,19 +67,10 @@ def main() -> int:
     a_tau1.set_title(f"control: τ1 [N·m], fault-free run, t ∈ [{w0:.2f}, {w1:.2f}] s")
     a_tau2.set_title("control: τ2 [N·m]")
     a_rate.set_title("control rate: dτ1/dt [N·m/s]")
-    for ax in axes.ravel():
-        ax.grid(True, linewidth=0.3)
-        ax.legend(fontsize=6, loc="upper right")
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
-    fig.suptitle("two_link_arm: per-joint sliding modes through M̂(q) (20 % model error), "
-                 "T = 1 ms", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
-    os.makedirs(figures, exist_ok=True)
-    path = os.path.join(figures, "two_link_arm.png")
-    fig.savefig(path, dpi=64)
-    print(f"plot_two_link_arm.py: wrote {path}")
-    return 0
+    title = ("two_link_arm: per-joint sliding modes through M̂(q) (20 % model error), "
+                 "T = 1 ms")
+    return plot_support.finish(fig, axes, title, figures, "two_link_arm", "plot_two_link_arm.py", dpi=64,
+                               legend_size=6)
 
 
 if __name__ == "__main__":

@@ -211,11 +211,7 @@ Options parse(int argc, char** argv, bool& help) {
   help = cl.has("help");
   Options o;
   if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
-  if (auto v = cl.last("tf")) {
-    o.tf = ex::parse_positive("tf", *v);
-    if (o.tf < 0.2 || o.tf > 100)
-      throw ex::UsageError{"--tf must be from 0.2 to 100 s, got " + ex::quote_arg(*v)};
-  }
+  if (auto v = cl.last("tf")) o.tf = ex::parse_in_range("tf", *v, 0.2, 100, "from 0.2 to 100 s");
   return o;
 }
 

@@ -218,6 +218,16 @@ class CommandLine {
   return v;
 }
 
+/// A finite number > 0 within [lo, hi]; `range` says so in the message ("from 4 to 200 s").
+[[nodiscard]] inline double parse_in_range(std::string_view option, const std::string& text,
+                                           double lo, double hi, std::string_view range) {
+  const double v = parse_positive(option, text);
+  if (v < lo || v > hi)
+    throw UsageError{dashed(option) + " must be " + std::string(range) + ", got " +
+                     quote_arg(text)};
+  return v;
+}
+
 /// An integer in [1, max], decimal digits only (no sign, no space).
 [[nodiscard]] inline int parse_count(std::string_view option, const std::string& text,
                                      long max) {

@@ -156,11 +156,7 @@ Options parse(int argc, char** argv, bool& help) {
   Options o;
   o.ideal_sensor = cl.has("ideal-sensor");
   if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
-  if (auto v = cl.last("tf")) {
-    o.tf = ex::parse_positive("tf", *v);
-    if (o.tf < 4 || o.tf > 200)
-      throw ex::UsageError{"--tf must be from 4 to 200 s, got " + ex::quote_arg(*v)};
-  }
+  if (auto v = cl.last("tf")) o.tf = ex::parse_in_range("tf", *v, 4, 200, "from 4 to 200 s");
   return o;
 }
 

@@ -207,12 +207,8 @@ Options parse(int argc, char** argv, bool& help) {
   help = cl.has("help");
   Options o;
   if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
-  if (auto v = cl.last("tf")) {
-    o.tf = ex::parse_positive("tf", *v);
-    if (o.tf < 8 || o.tf > 200)
-      throw ex::UsageError{"--tf must be from 8 to 200 s (the fault is at 6 s), got " +
-                           ex::quote_arg(*v)};
-  }
+  if (auto v = cl.last("tf"))
+    o.tf = ex::parse_in_range("tf", *v, 8, 200, "from 8 to 200 s (the fault is at 6 s)");
   return o;
 }
 

@@ -1,6 +1,6 @@
 // DiscreteLQR (controllers/discrete_lqr.hpp): K against the closed-form root of the scalar
 // DARE, the double integrator against the continuous LQR it tends to as T → 0, the DARE's
-// residual and the closed-loop eigenvalues recomputed here, closed loops in the sampled-data
+// residual and the closed-loop eigenvalues recomputed here (2×2 in closed form), closed loops in the sampled-data
 // loop (double integrator, inverted pendulum on a cart), and the rejected designs.
 
 #include "hosm/controllers/discrete_lqr.hpp"
@@ -12,7 +12,6 @@
 #include "hosm/sim/sampled_data_loop.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
@@ -115,8 +114,13 @@ TEST_CASE("DiscreteLQR: the double integrator tends to the continuous LQR K = (1
         q + A.transpose() * P * A - (A.transpose() * P * B) * (B.transpose() * P * A) / s - P;
     CHECK(residual.norm() <= 1e-10 * P.norm());
     // Closed-loop eigenvalues, recomputed: inside the unit circle, the reported radius.
+    // λ² − tr·λ + det = 0: |λ| = √det for a complex pair, else the larger root's magnitude.
     const Eigen::Matrix2d closed = A - B * lqr.gain();
-    const double radius = Eigen::EigenSolver<Eigen::Matrix2d>(closed).eigenvalues().cwiseAbs().maxCoeff();
+    const double tr = closed.trace();
+    const double det = closed.determinant();
+    const double disc = tr * tr / 4.0 - det;
+    const double radius =
+        disc < 0.0 ? std::sqrt(det) : std::fabs(tr) / 2.0 + std::sqrt(disc);
     CHECK(radius < 1.0);
     CHECK_THAT(lqr.closed_loop_spectral_radius(), WithinRel(radius, 1e-12));
   }

@@ -8,6 +8,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 #include "hosm/core/tuning.hpp"
@@ -32,10 +33,7 @@ struct NoDerivatives {
   /// The signal type.
   using signal_type = V;
   /// Nothing to store.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
   /// 0 (no derivative is estimated).
   [[nodiscard]] V estimate(int) const noexcept { return zero_signal<V>(); }
   /// Nothing to do.

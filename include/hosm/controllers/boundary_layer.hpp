@@ -7,6 +7,7 @@
 /// Equations: `docs/equations.md#boundary-layer`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -73,10 +74,7 @@ class BoundaryLayer {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// Preconditions ρ, ε > 0 (else std::invalid_argument).
   BoundaryLayer(scalar_type rho, scalar_type epsilon) : rho_(rho), epsilon_(epsilon) {

@@ -5,6 +5,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -34,10 +35,7 @@ class ContinuousFirstOrder {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// Precondition: ρ finite and > 0 (else std::invalid_argument).
   explicit ContinuousFirstOrder(scalar_type rho) : rho_(rho) { enforce(check(rho)); }

@@ -158,10 +158,7 @@ class DiscreteLQR {
     bool operator==(const Gains& other) const { return k == other.k; }
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// Designs K for dx/dt = A·x + B·u, weights Q (N×N, symmetric ≥ 0) and R (M×M, symmetric
   /// > 0), sampled with a zero-order hold at `sample_period` T. Preconditions as in `check`

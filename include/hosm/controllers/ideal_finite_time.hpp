@@ -5,6 +5,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -37,10 +38,7 @@ class IdealFiniteTime {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// Precondition: ρ finite and > 0 (else std::invalid_argument); `f` the known disturbance.
   IdealFiniteTime(scalar_type rho, KnownDisturbance f) : rho_(rho), f_(std::move(f)) {

@@ -5,6 +5,7 @@
 /// Equations: `docs/equations.md#linear-term`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -33,10 +34,7 @@ class Linear {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// Precondition: k finite and > 0 (else std::invalid_argument).
   explicit Linear(scalar_type k) : k_(k) { enforce(check(k)); }

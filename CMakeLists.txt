@@ -39,6 +39,14 @@ target_include_directories(hosm INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hosm INTERFACE Eigen3::Eigen)
 
+# The paper's numerical experiments: its scenarios, runs and claim bounds, the batch runners
+# behind the Python sweeps (experiments/include/hosm/{paper,design}/). hosm's examples, tests,
+# benchmarks and Python package use them; they are not part of the library, so they are
+# neither installed nor exported (tests/consumer checks that an install leaves them out).
+add_library(hosm_experiments INTERFACE)
+target_include_directories(hosm_experiments INTERFACE "${PROJECT_SOURCE_DIR}/experiments/include")
+target_link_libraries(hosm_experiments INTERFACE hosm::hosm)
+
 # ---------------------------------------------------------------------------
 # Install + package config, so that `find_package(hosm CONFIG)` works.
 # Header-only and architecture independent, hence DATADIR (share/) rather

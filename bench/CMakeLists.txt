@@ -17,7 +17,7 @@ endif()
 list(SORT hosm_bench_sources)
 
 add_executable(hosm_bench ${hosm_bench_sources})
-target_link_libraries(hosm_bench PRIVATE hosm::hosm benchmark::benchmark)
+target_link_libraries(hosm_bench PRIVATE hosm_experiments benchmark::benchmark)
 hosm_target_warnings(hosm_bench)
 
 # Benchmarks are measured at -O2 whatever the build type: the last -O flag

@@ -1,5 +1,6 @@
 # hosm examples: every examples/*.cpp is one executable named after the file
-# (examples/01_position.cpp -> 01_position), linked to hosm::hosm with hosm's
+# (examples/01_position.cpp -> 01_position), linked to hosm_experiments (hosm::hosm and
+# the paper's experiments, experiments/include) with hosm's
 # warnings. New files are picked up by the next build (GLOB CONFIGURE_DEPENDS).
 
 file(GLOB hosm_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
@@ -12,7 +13,7 @@ foreach(hosm_example_source IN LISTS hosm_example_sources)
       "'${hosm_example_name}', which already exists; rename the file")
   endif()
   add_executable("${hosm_example_name}" "${hosm_example_source}")
-  target_link_libraries("${hosm_example_name}" PRIVATE hosm::hosm)
+  target_link_libraries("${hosm_example_name}" PRIVATE hosm_experiments)
   hosm_target_warnings("${hosm_example_name}")
 endforeach()
 

@@ -1,5 +1,6 @@
 # The Python package hosm: its extension module hosm._core, built by scikit-build-core
-# (`pip install ./python`) from the repository's headers (../include) with nanobind.
+# (`pip install ./python`) from the repository's headers (../include, and the paper's experiments
+# in ../experiments/include) with nanobind.
 cmake_minimum_required(VERSION 3.25)
 project(hosm_python LANGUAGES CXX)
 
@@ -18,7 +19,7 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)  # Debian: libeigen3-dev (cmake/install
 # median overhead is -0.1 % / +1.6 % (bench/README.md, "Python batches and sweeps").
 nanobind_add_module(_core NB_STATIC NOMINSIZE src/hosm_module.cpp)
 target_compile_features(_core PRIVATE cxx_std_20)
-target_include_directories(_core PRIVATE "${HOSM_ROOT}/include")
+target_include_directories(_core PRIVATE "${HOSM_ROOT}/include" "${HOSM_ROOT}/experiments/include")
 target_link_libraries(_core PRIVATE Eigen3::Eigen)
 # No floating-point flags of its own: the same compiler defaults as the C++ examples, so the
 # same numbers (python/tests/test_paper.py compares with paper_figures).

@@ -64,7 +64,8 @@ set(HOSM_TESTS_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 # hosm_add_test(<source>)
 #
 # One Catch2 test executable from one .cpp (path absolute or relative to the
-# calling directory, and inside tests/). Links hosm::hosm and
+# calling directory, and inside tests/). Links hosm_experiments (hosm::hosm and the paper's
+# experiments, experiments/include) and
 # Catch2::Catch2WithMain, gets hosm's warnings, and registers every TEST_CASE
 # with ctest. The executable name is derived from the path, see above.
 function(hosm_add_test source)
@@ -76,7 +77,7 @@ function(hosm_add_test source)
   endif()
 
   add_executable("${name}" "${source}")
-  target_link_libraries("${name}" PRIVATE hosm::hosm Catch2::Catch2WithMain)
+  target_link_libraries("${name}" PRIVATE hosm_experiments Catch2::Catch2WithMain)
   # Shared test helpers: #include "support/approx.hpp" from any test.
   target_include_directories("${name}" PRIVATE "${HOSM_TESTS_SOURCE_DIR}")
   hosm_target_warnings("${name}")
@@ -241,7 +242,7 @@ endif()
 # smooth scenario in float and fails unless firmware/reference_sequence.hpp is exactly what
 # it records (regenerate: record_reference --out firmware/reference_sequence.hpp).
 add_executable(record_reference "${PROJECT_SOURCE_DIR}/firmware/record_reference.cpp")
-target_link_libraries(record_reference PRIVATE hosm::hosm)
+target_link_libraries(record_reference PRIVATE hosm_experiments)
 hosm_target_warnings(record_reference)
 add_test(NAME firmware_reference
   COMMAND record_reference --check "${PROJECT_SOURCE_DIR}/firmware/reference_sequence.hpp")
@@ -255,7 +256,7 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
   set(HOSM_FP_CONTRACT_MAX_ULPS 1024 CACHE STRING
     "ulps by which Deadbanded's channel kernels may differ from its whole-signal path under FMA contraction")
   add_executable(test_fp_contract_deadband controllers/test_deadband.cpp)
-  target_link_libraries(test_fp_contract_deadband PRIVATE hosm::hosm Catch2::Catch2WithMain)
+  target_link_libraries(test_fp_contract_deadband PRIVATE hosm_experiments Catch2::Catch2WithMain)
   target_include_directories(test_fp_contract_deadband PRIVATE "${HOSM_TESTS_SOURCE_DIR}")
   target_compile_options(test_fp_contract_deadband PRIVATE -ffp-contract=fast)
   target_compile_definitions(test_fp_contract_deadband PRIVATE

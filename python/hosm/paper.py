@@ -1,4 +1,4 @@
-"""The paper's Section VII from Python: the scenarios of include/hosm/paper/scenarios.hpp.
+"""The paper's Section VII from Python: the scenarios of experiments/include/hosm/paper/scenarios.hpp.
 
 >>> import hosm
 >>> r = hosm.paper.run("smooth", tf=1.0)

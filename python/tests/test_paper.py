@@ -4,7 +4,7 @@ paper_figures prints metrics.csv with %.9g and the traces with %.10g; the Python
 printed the same way, must give the same text in every cell (both sides print correctly
 rounded decimal, so equal doubles give equal text and the test fails on any difference the
 printing can show). The values are the same doubles by construction: both call
-hosm::paper::run_scenario and measure from include/hosm/paper/scenarios.hpp.
+hosm::paper::run_scenario and measure from experiments/include/hosm/paper/scenarios.hpp.
 """
 
 import csv

@@ -72,6 +72,15 @@ endif()
 
 if(MODE STREQUAL "find_package")
   run_step("${CMAKE_COMMAND}" --install "${HOSM_BUILD_DIR}" --prefix "${prefix}" ${config_args})
+  # The library is installed; the paper's experiments (experiments/include) are not.
+  if(NOT EXISTS "${prefix}/include/hosm/paper/laws.hpp")
+    message(FATAL_ERROR "the install lacks hosm/paper/laws.hpp (the paper's laws are library)")
+  endif()
+  foreach(h IN ITEMS paper/scenarios.hpp paper/batch.hpp paper/accuracy_chain.hpp design/family_batch.hpp)
+    if(EXISTS "${prefix}/include/hosm/${h}")
+      message(FATAL_ERROR "the install has hosm/${h}: the paper's experiments must not be installed")
+    endif()
+  endforeach()
   list(APPEND configure_args
     "-DCMAKE_PREFIX_PATH=${prefix}"
     "-DHOSM_EXPECTED_PREFIX=${prefix}")

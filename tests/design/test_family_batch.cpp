@@ -1,4 +1,4 @@
-// hosm::design::family batches (include/hosm/design/family_batch.hpp), the C++ side of the
+// hosm::design::family batches (experiments/include/hosm/design/family_batch.hpp), the C++ side of the
 // Python batch scenario "smooth_designed": a drawn row gives the property test's run of that
 // case bit for bit, the result does not depend on the thread count, and bad rows name the
 // column.

@@ -5,13 +5,13 @@ Fails (exit 1, one line per problem) when
   - a file cites docs/equations.md#<anchor> and docs/equations.md has no such anchor
     (an explicit <a id="..."></a> / <a name="..."></a>, or a heading's GitHub slug);
   - a file still refers to the old out-of-tree equations file (the name built below as OLD);
-  - a header under include/hosm has no `@file` comment, or its @file comment cites no section
+  - a header under include/hosm or experiments/include/hosm has no `@file` comment, or its @file comment cites no section
     of docs/equations.md (write "docs/equations.md#<anchor>", or, for pure infrastructure with
     no equation, the words "no equation");
   - docs/equations.md links to an anchor of its own that does not exist, or names a header
-    path include/hosm/... that does not exist.
+    path (experiments/)include/hosm/... that does not exist.
 
-Scanned: include/hosm/**, tests/**, examples/**, bench/**, README.md.
+Scanned: include/hosm/**, experiments/include/hosm/**, tests/**, examples/**, bench/**, README.md.
 
     check_equation_refs.py [--root DIR] [--equations FILE]
 
@@ -31,9 +31,9 @@ REF = re.compile(r"equations\.md#([A-Za-z0-9_\-]+)")
 ANCHOR = re.compile(r"""<a\s+(?:id|name)\s*=\s*["']([^"']+)["']""")
 HEADING = re.compile(r"^(#{1,6})\s+(.*?)\s*#*\s*$")
 LOCAL_LINK = re.compile(r"\]\(#([^)\s]+)\)")
-HEADER_PATH = re.compile(r"include/hosm/[A-Za-z0-9_/]+\.hpp")
+HEADER_PATH = re.compile(r"(?:experiments/)?include/hosm/[A-Za-z0-9_/]+\.hpp")
 SUFFIXES = {".hpp", ".cpp", ".h", ".py", ".cmake", ".txt", ".md", ".in", ".sh"}
-SCANNED_DIRS = ("include/hosm", "tests", "examples", "bench")
+SCANNED_DIRS = ("include/hosm", "experiments/include/hosm", "tests", "examples", "bench")
 
 
 def github_slug(heading: str) -> str:
@@ -128,7 +128,7 @@ def main() -> int:
                 if ref not in anchors:
                     problems.append(f"{rel}:{i}: cites docs/equations.md#{ref}, "
                                     "which docs/equations.md does not define")
-        if rel.startswith("include/hosm/") and path.suffix == ".hpp":
+        if rel.startswith(("include/hosm/", "experiments/include/hosm/")) and path.suffix == ".hpp":
             block = file_comment(text)
             if not block:
                 problems.append(f"{rel}: no @file comment in its first lines")

@@ -29,7 +29,7 @@ set(HOSM_FUZZ_SECONDS 60 CACHE STRING "Duration of the fuzz_smoke target's run [
 set(hosm_fuzz_corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
 add_executable(fuzz_eq14_replay fuzz_eq14.cpp replay_main.cpp)
-target_link_libraries(fuzz_eq14_replay PRIVATE hosm::hosm)
+target_link_libraries(fuzz_eq14_replay PRIVATE hosm_experiments)
 hosm_target_warnings(fuzz_eq14_replay)
 add_test(NAME fuzz_eq14_corpus COMMAND fuzz_eq14_replay "${hosm_fuzz_corpus}")
 set_tests_properties(fuzz_eq14_corpus PROPERTIES LABELS fuzz)
@@ -43,7 +43,7 @@ if(HOSM_BUILD_FUZZ)
   set(hosm_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_executable(fuzz_eq14 fuzz_eq14.cpp)
-  target_link_libraries(fuzz_eq14 PRIVATE hosm::hosm)
+  target_link_libraries(fuzz_eq14 PRIVATE hosm_experiments)
   target_compile_options(fuzz_eq14 PRIVATE ${hosm_fuzz_flags})
   target_link_options(fuzz_eq14 PRIVATE ${hosm_fuzz_flags})
   hosm_target_warnings(fuzz_eq14)

@@ -1,0 +1,595 @@
+#pragma once
+/// @file
+/// Nonlinear and integral sliding surfaces for a tracking error e = y − y_ref of relative
+/// degree 2 (the error e and its rate ė measured), next to `LinearSurface`:
+///
+/// | surface                      | σ                                   | source |
+/// |------------------------------|-------------------------------------|--------|
+/// | `TerminalSurface`            | ė + β·sig(e)^(q/p)                  | Zak 1988; Man, Paplinski & Wu 1994 |
+/// | `NonsingularTerminalSurface` | e + (1/β)·sig(ė)^(p/q)              | Feng, Yu & Man 2002 |
+/// | `FastTerminalSurface`        | ė + α·e + β·sig(e)^(q/p)            | Yu & Man 2002 |
+/// | `IntegralSlidingSurface`     | ė + c·e + k_i·∫e dt                 | Slotine & Li 1991, §7.1 |
+/// | `PIDSurface`                 | k_p·e + k_i·∫e dt + k_d·ė           | Eker 2006 |
+///
+/// Every surface is a class template on the signal V (float, double or a fixed-size Eigen
+/// column vector, one independent channel per row) with `sigma(e, ė)`, `advance(e, T)` and
+/// `reset()`; the two integral surfaces hold ∫e, advanced once per controller sample with the
+/// sample's held period T (the left rectangle rule z_{k+1} = z_k + T·e_k, so σ_k reads
+/// z_k = T·Σ_{j<k} e_j; no internal time step). `SurfaceFeedback` puts any of them in front of
+/// a sliding law: its signal is the stacked error (e, ė), its output (u, 0), the law runs on σ.
+/// Equations: `docs/equations.md#terminal-surface` and the sections after it.
+
+#include "hosm/core/concepts.hpp"
+#include "hosm/core/config_error.hpp"
+#include "hosm/core/math.hpp"
+#include "hosm/core/parts.hpp"
+#include "hosm/core/sample.hpp"
+#include "hosm/core/signal.hpp"
+#include "hosm/core/tuning.hpp"
+
+#include <Eigen/Core>
+
+#include <tuple>
+#include <utility>
+
+namespace hosm {
+
+namespace detail {
+/// ok when q and p are odd positive integers with q < p (the exponent q/p of a terminal
+/// surface lies in (0, 1)); otherwise the error names q or p.
+[[nodiscard]] constexpr ConfigStatus terminal_exponent(const char* component, int q,
+                                                       int p) noexcept {
+  return config::first_error(
+      config::require(q >= 1 && q % 2 == 1, component, "q", q, "an odd integer >= 1"),
+      config::require(p % 2 == 1 && p > q, component, "p", p, "an odd integer > q"));
+}
+
+/// The integral state of an integral surface: z_{k+1} = z_k + T·e_k (left rectangle rule),
+/// flushed of subnormals as every integrating state of hosm (core/math.hpp).
+template <Signal V>
+struct ErrorIntegral {
+  /// z_k = T·Σ_{j<k} e_j.
+  V integral = zero_signal<V>();
+  /// z_{k+1} = z_k + T·e_k.
+  void advance(const V& e, scalar_of<V> T) noexcept {
+    integral = flush_subnormal(V(integral + T * e));
+  }
+  /// Member-by-member comparison.
+  bool operator==(const ErrorIntegral&) const = default;
+};
+}  // namespace detail
+
+/// The terminal sliding surface σ = ė + β·sig(e)^(q/p), β > 0, p > q odd positive integers
+/// (Zak, "Terminal attractors for addressable memory in neural networks", Phys. Lett. A 133,
+/// 1988; Man, Paplinski & Wu, "A robust MIMO terminal sliding mode control scheme for rigid
+/// robotic manipulators", IEEE TAC 39(12), 1994). On σ = 0, ė = −β·sig(e)^(q/p) reaches e = 0
+/// in the finite time |e(0)|^(1−q/p) / (β·(1 − q/p)). Singular: dσ/dt = ë + β·(q/p)·|e|^(q/p−1)·ė
+/// is unbounded as e → 0 with ė ≠ 0, so a law that enforces σ = 0 needs unbounded control
+/// there (why the nonsingular surface exists). Stateless. Models the surface interface of
+/// `SurfaceFeedback`.
+template <Signal V>
+class TerminalSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+
+  /// β, q, p.
+  struct Gains {
+    /// β > 0.
+    scalar_type beta;
+    /// Numerator q of the exponent q/p (odd, ≥ 1).
+    int q;
+    /// Denominator p of the exponent q/p (odd, > q).
+    int p;
+    /// β finite and > 0, q and p odd with 1 ≤ q < p.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(config::positive("TerminalSurface", "beta", beta),
+                                 detail::terminal_exponent("TerminalSurface", q, p));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// Stateless: the state is empty.
+  struct State {
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Precondition: `Gains{beta, q, p}.check()` (else std::invalid_argument naming the parameter).
+  TerminalSurface(scalar_type beta, int q, int p) : TerminalSurface(Gains{beta, q, p}) {}
+  /// Precondition: `g.check()`.
+  explicit TerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type beta, int q, int p) noexcept {
+    return Gains{beta, q, p}.check();
+  }
+
+  /// σ = ė + β·sig(e)^(q/p), channel by channel.
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(edot + g_.beta * sig(e, exponent_));
+  }
+  /// Stateless: nothing to advance.
+  void advance(const V&, scalar_type) noexcept {}
+  /// Stateless: nothing to reset.
+  void reset() noexcept {}
+
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      g_ = g;
+      exponent_ = static_cast<scalar_type>(g.q) / static_cast<scalar_type>(g.p);
+    }
+    return status;
+  }
+  /// Stateless: the snapshot is empty.
+  [[nodiscard]] State state() const noexcept { return {}; }
+  /// Stateless: nothing to put back.
+  void set_state(const State&) noexcept {}
+
+ private:
+  Gains g_{};
+  scalar_type exponent_{};
+};
+
+/// The nonsingular terminal sliding surface σ = e + (1/β)·sig(ė)^(p/q), β > 0, p > q odd
+/// positive integers with 1 < p/q < 2 (Feng, Yu & Man, "Non-singular terminal sliding mode
+/// control of rigid manipulators", Automatica 38, 2002, 2159–2167, eq. 5). On σ = 0 it is the
+/// terminal surface ė = −β^(q/p)·sig(e)^(q/p) (the same finite-time convergence), but
+/// dσ/dt = ė + (p/(q·β))·|ė|^(p/q−1)·ë has no negative power: the control enters with the
+/// bounded factor |ė|^(p/q−1) and no singularity at e = 0. Feng et al.'s own law adds
+/// −β·(q/p)·sig(ė)^(2−p/q) (the equivalent control of ÿ = u); a law on σ alone still reaches
+/// the surface because ė = 0 with σ ≠ 0 is not an attractor. Stateless.
+template <Signal V>
+class NonsingularTerminalSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+
+  /// β, p, q.
+  struct Gains {
+    /// β > 0.
+    scalar_type beta;
+    /// Numerator p of the exponent p/q (odd).
+    int p;
+    /// Denominator q of the exponent p/q (odd, ≥ 1).
+    int q;
+    /// β finite and > 0; q, p odd with q < p < 2·q.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(
+          config::positive("NonsingularTerminalSurface", "beta", beta),
+          detail::terminal_exponent("NonsingularTerminalSurface", q, p),
+          config::require(p < 2 * q, "NonsingularTerminalSurface", "p", p,
+                          "< 2*q (1 < p/q < 2)"));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// Stateless: the state is empty.
+  struct State {
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Precondition: `Gains{beta, p, q}.check()` (else std::invalid_argument naming the parameter).
+  NonsingularTerminalSurface(scalar_type beta, int p, int q)
+      : NonsingularTerminalSurface(Gains{beta, p, q}) {}
+  /// Precondition: `g.check()`.
+  explicit NonsingularTerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type beta, int p, int q) noexcept {
+    return Gains{beta, p, q}.check();
+  }
+
+  /// σ = e + (1/β)·sig(ė)^(p/q), channel by channel.
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(e + sig(edot, exponent_) / g_.beta);
+  }
+  /// Stateless: nothing to advance.
+  void advance(const V&, scalar_type) noexcept {}
+  /// Stateless: nothing to reset.
+  void reset() noexcept {}
+
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      g_ = g;
+      exponent_ = static_cast<scalar_type>(g.p) / static_cast<scalar_type>(g.q);
+    }
+    return status;
+  }
+  /// Stateless: the snapshot is empty.
+  [[nodiscard]] State state() const noexcept { return {}; }
+  /// Stateless: nothing to put back.
+  void set_state(const State&) noexcept {}
+
+ private:
+  Gains g_{};
+  scalar_type exponent_{};
+};
+
+/// The fast terminal sliding surface σ = ė + α·e + β·sig(e)^(q/p), α, β > 0, p > q odd
+/// positive integers (Yu & Man, "Fast terminal sliding-mode control design for nonlinear
+/// dynamical systems", IEEE TCAS-I 49(2), 2002, 261–264). Far from e = 0 the linear term
+/// dominates (exponential approach), near it the fractional one (finite time): on σ = 0,
+/// e reaches 0 in (p/(α·(p − q)))·ln((α·|e(0)|^((p−q)/p) + β)/β). The same singularity as the
+/// terminal surface: dσ/dt contains β·(q/p)·|e|^(q/p−1)·ė. Stateless.
+template <Signal V>
+class FastTerminalSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+
+  /// α, β, q, p.
+  struct Gains {
+    /// α > 0 (the linear term).
+    scalar_type alpha;
+    /// β > 0 (the fractional term).
+    scalar_type beta;
+    /// Numerator q of the exponent q/p (odd, ≥ 1).
+    int q;
+    /// Denominator p of the exponent q/p (odd, > q).
+    int p;
+    /// α, β finite and > 0, q and p odd with 1 ≤ q < p.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(config::positive("FastTerminalSurface", "alpha", alpha),
+                                 config::positive("FastTerminalSurface", "beta", beta),
+                                 detail::terminal_exponent("FastTerminalSurface", q, p));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// Stateless: the state is empty.
+  struct State {
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Precondition: `Gains{alpha, beta, q, p}.check()` (else std::invalid_argument naming the
+  /// parameter).
+  FastTerminalSurface(scalar_type alpha, scalar_type beta, int q, int p)
+      : FastTerminalSurface(Gains{alpha, beta, q, p}) {}
+  /// Precondition: `g.check()`.
+  explicit FastTerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type alpha, scalar_type beta, int q,
+                                          int p) noexcept {
+    return Gains{alpha, beta, q, p}.check();
+  }
+
+  /// σ = ė + α·e + β·sig(e)^(q/p), channel by channel.
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(edot + g_.alpha * e + g_.beta * sig(e, exponent_));
+  }
+  /// Stateless: nothing to advance.
+  void advance(const V&, scalar_type) noexcept {}
+  /// Stateless: nothing to reset.
+  void reset() noexcept {}
+
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      g_ = g;
+      exponent_ = static_cast<scalar_type>(g.q) / static_cast<scalar_type>(g.p);
+    }
+    return status;
+  }
+  /// Stateless: the snapshot is empty.
+  [[nodiscard]] State state() const noexcept { return {}; }
+  /// Stateless: nothing to put back.
+  void set_state(const State&) noexcept {}
+
+ private:
+  Gains g_{};
+  scalar_type exponent_{};
+};
+
+/// The integral sliding surface σ_k = ė_k + c·e_k + k_i·z_k, z_{k+1} = z_k + T·e_k (z_0 = 0):
+/// Slotine & Li's σ = (d/dt + λ)^n ∫e dt for n = 2 (*Applied Nonlinear Control*, 1991, §7.1,
+/// eq. 7.4), c = 2λ and k_i = λ², with free c, k_i > 0. On σ = 0 the integral w = ∫e obeys
+/// ẅ + c·ẇ + k_i·w = 0 (Hurwitz for c, k_i > 0), so e → 0 with no steady-state error under a
+/// constant disturbance. z really integrates: it advances once per controller sample with the
+/// held period T (left rectangle rule), never with an internal step. `set_state` can start z
+/// where σ(0) = 0 (no reaching phase, Slotine & Li's remark). Flushes subnormal z.
+template <Signal V>
+class IntegralSlidingSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+
+  /// c, k_i.
+  struct Gains {
+    /// c > 0 (the proportional coefficient).
+    scalar_type c;
+    /// k_i > 0 (the integral coefficient).
+    scalar_type ki;
+    /// c and k_i finite and > 0 (s² + c·s + k_i Hurwitz).
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(config::positive("IntegralSlidingSurface", "c", c),
+                                 config::positive("IntegralSlidingSurface", "ki", ki));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// The integral z_k.
+  using State = detail::ErrorIntegral<V>;
+
+  /// Precondition: c, k_i finite and > 0 (else std::invalid_argument naming the parameter).
+  IntegralSlidingSurface(scalar_type c, scalar_type ki) : IntegralSlidingSurface(Gains{c, ki}) {}
+  /// Precondition: `g.check()`.
+  explicit IntegralSlidingSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type c, scalar_type ki) noexcept {
+    return Gains{c, ki}.check();
+  }
+
+  /// σ_k = ė_k + c·e_k + k_i·z_k (z_k from e_0 … e_{k−1}).
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(edot + g_.c * e + g_.ki * z_.integral);
+  }
+  /// z_{k+1} = z_k + T·e_k.
+  void advance(const V& e, scalar_type T) noexcept { z_.advance(e, T); }
+  /// z = 0.
+  void reset() noexcept { z_ = {}; }
+  /// z_k.
+  [[nodiscard]] const V& integral() const noexcept { return z_.integral; }
+
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
+  /// nothing. The integral is kept.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) g_ = g;
+    return status;
+  }
+  /// A snapshot of z.
+  [[nodiscard]] State state() const noexcept { return z_; }
+  /// Puts a snapshot back.
+  void set_state(const State& s) noexcept { z_ = s; }
+
+ private:
+  Gains g_;
+  State z_{};
+};
+
+/// The PID sliding surface σ_k = k_p·e_k + k_i·z_k + k_d·ė_k, z_{k+1} = z_k + T·e_k (z_0 = 0)
+/// (Eker, "Sliding mode control with PID sliding surface and experimental application to an
+/// electromechanical plant", ISA Transactions 45(1), 2006, 109–118; Stepanenko, Cao & Su,
+/// Int. J. Robust Nonlinear Control 8, 1998). On σ = 0, w = ∫e obeys
+/// k_d·ẅ + k_p·ẇ + k_i·w = 0, Hurwitz for k_p, k_i, k_d > 0; k_d > 0 keeps the relative degree
+/// of σ to u at 1. The integral as in IntegralSlidingSurface (k_d = 1 there, c = k_p).
+template <Signal V>
+class PIDSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+
+  /// k_p, k_i, k_d.
+  struct Gains {
+    /// k_p > 0.
+    scalar_type kp;
+    /// k_i > 0.
+    scalar_type ki;
+    /// k_d > 0.
+    scalar_type kd;
+    /// k_p, k_i, k_d finite and > 0.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(config::positive("PIDSurface", "kp", kp),
+                                 config::positive("PIDSurface", "ki", ki),
+                                 config::positive("PIDSurface", "kd", kd));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// The integral z_k.
+  using State = detail::ErrorIntegral<V>;
+
+  /// Precondition: k_p, k_i, k_d finite and > 0 (else std::invalid_argument naming the parameter).
+  PIDSurface(scalar_type kp, scalar_type ki, scalar_type kd) : PIDSurface(Gains{kp, ki, kd}) {}
+  /// Precondition: `g.check()`.
+  explicit PIDSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type kp, scalar_type ki, scalar_type kd) noexcept {
+    return Gains{kp, ki, kd}.check();
+  }
+
+  /// σ_k = k_p·e_k + k_i·z_k + k_d·ė_k (z_k from e_0 … e_{k−1}).
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(g_.kp * e + g_.ki * z_.integral + g_.kd * edot);
+  }
+  /// z_{k+1} = z_k + T·e_k.
+  void advance(const V& e, scalar_type T) noexcept { z_.advance(e, T); }
+  /// z = 0.
+  void reset() noexcept { z_ = {}; }
+  /// z_k.
+  [[nodiscard]] const V& integral() const noexcept { return z_.integral; }
+
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
+  /// nothing. The integral is kept.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) g_ = g;
+    return status;
+  }
+  /// A snapshot of z.
+  [[nodiscard]] State state() const noexcept { return z_; }
+  /// Puts a snapshot back.
+  void set_state(const State& s) noexcept { z_ = s; }
+
+ private:
+  Gains g_;
+  State z_{};
+};
+
+/// A surface of this header: σ from (e, ė), advanced with e_k and T once per sample.
+template <class Sf>
+concept ErrorSurface = requires(Sf& sf, const Sf& csf, const typename Sf::signal_type& e,
+                                scalar_of<typename Sf::signal_type> T) {
+  { csf.sigma(e, e) } -> std::same_as<typename Sf::signal_type>;
+  { sf.advance(e, T) } -> std::same_as<void>;
+  { sf.reset() } -> std::same_as<void>;
+};
+
+/// A sliding law on a surface of this header, for a plant whose measured output is the
+/// stacked tracking error x = (e, ė) (2·m rows for m channels: e first, then ė; for the
+/// `DoubleIntegrator` regulated to 0, its full state (y, ẏ)). At sample k the law sees
+/// σ_k = surface.sigma(e_k, ė_k) with the same k, t_k and T; `advance` advances the law with
+/// σ_k and the first m rows of the applied control, then the surface with e_k and T. The output
+/// is (u_k, 0): put `StateFeedbackInput<S, 2·m, m>` (controllers/discrete_lqr.hpp) between it and
+/// the plant, as for any full-state law. Models ControlLaw (not channelwise: each row of the
+/// law's channel needs two rows of x).
+template <ErrorSurface Sf, ControlLaw Law>
+  requires std::same_as<typename Sf::signal_type, typename Law::signal_type>
+class SurfaceFeedback {
+ public:
+  /// The law's and the surface's signal (m channels).
+  using channel_signal_type = typename Law::signal_type;
+  /// The scalar type.
+  using scalar_type = scalar_of<channel_signal_type>;
+  /// m, the number of channels.
+  static constexpr int channels = channels_of<channel_signal_type>;
+  /// x = (e, ė) (what it reads) and (u, 0) (what it outputs).
+  using signal_type = Eigen::Matrix<scalar_type, 2 * channels, 1>;
+
+  /// The gains: the law's and the surface's.
+  struct Gains {
+    /// The wrapped law's gains.
+    gains_of_t<Law> law;
+    /// The surface's gains.
+    typename Sf::Gains surface;
+    /// The law's check, then the surface's.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::first_error(law.check(), surface.check());
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// The state: the law's and the surface's (its integral, if any).
+  struct State {
+    /// The wrapped law's state.
+    typename Law::State law;
+    /// The surface's state.
+    typename Sf::State surface;
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// The law `law` on σ of `surface`.
+  SurfaceFeedback(Sf surface, Law law) : surface_(std::move(surface)), law_(std::move(law)) {}
+
+  /// e_k: the first m rows of x_k.
+  [[nodiscard]] static channel_signal_type error(const signal_type& x) noexcept {
+    return rows(x, 0);
+  }
+  /// ė_k: the last m rows of x_k.
+  [[nodiscard]] static channel_signal_type error_rate(const signal_type& x) noexcept {
+    return rows(x, channels);
+  }
+  /// σ_k from x_k = (e_k, ė_k) and the surface's prior state.
+  [[nodiscard]] channel_signal_type surface_value(const Sample<signal_type>& s) const noexcept {
+    return surface_.sigma(error(s.sigma), error_rate(s.sigma));
+  }
+
+  /// (u_k, 0), u_k the law's output for σ_k.
+  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+    const channel_signal_type u = law_.output(on_surface(s));
+    signal_type out = signal_type::Zero();
+    for (int i = 0; i < channels; ++i) out[i] = channel(u, i);
+    return out;
+  }
+  /// Advances the law with σ_k and the applied u (the first m rows), then the surface with e_k, T.
+  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+    law_.advance(on_surface(s), rows(u_applied, 0));
+    surface_.advance(error(s.sigma), s.period);
+  }
+  /// Resets the law and the surface.
+  void reset() {
+    law_.reset();
+    surface_.reset();
+  }
+
+  /// The surface.
+  [[nodiscard]] const Sf& surface() const noexcept { return surface_; }
+  /// The surface, to set its state (e.g. an integral with σ(0) = 0).
+  [[nodiscard]] Sf& surface() noexcept { return surface_; }
+  /// The wrapped law.
+  [[nodiscard]] const Law& law() const noexcept { return law_; }
+  /// The law and the surface, for `get<T>()` (Composite).
+  [[nodiscard]] auto parts() const noexcept { return std::tie(law_, surface_); }
+  /// The one component of type T inside, see find_part.
+  template <class T>
+  [[nodiscard]] const T& get() const noexcept {
+    return find_part<T>(*this);
+  }
+
+  /// The law's and the surface's gains now.
+  [[nodiscard]] Gains gains() const noexcept
+    requires Tunable<Law>
+  {
+    return {law_.gains(), surface_.gains()};
+  }
+  /// Replaces both parts' gains when `g.check()` passes (both checked before either changes)
+  /// and returns its status; otherwise changes nothing. Every state is kept.
+  ConfigStatus set_gains(const Gains& g) noexcept
+    requires Tunable<Law>
+  {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      (void)law_.set_gains(g.law);
+      (void)surface_.set_gains(g.surface);
+    }
+    return status;
+  }
+  /// A snapshot of the state.
+  [[nodiscard]] State state() const noexcept
+    requires Restorable<Law>
+  {
+    return {law_.state(), surface_.state()};
+  }
+  /// Puts a snapshot back: the run continues bit for bit as from where it was taken.
+  void set_state(const State& s) noexcept
+    requires Restorable<Law>
+  {
+    law_.set_state(s.law);
+    surface_.set_state(s.surface);
+  }
+
+ private:
+  [[nodiscard]] static channel_signal_type rows(const signal_type& x, int first) noexcept {
+    return generate_channels<channel_signal_type>([&](int i) { return x[first + i]; });
+  }
+  [[nodiscard]] Sample<channel_signal_type> on_surface(const Sample<signal_type>& s) const noexcept {
+    return {s.index, s.time, surface_value(s), s.period};
+  }
+  Sf surface_;
+  Law law_;
+};
+
+/// `surface_feedback(surface, law)`: see SurfaceFeedback.
+template <ErrorSurface Sf, ControlLaw Law>
+[[nodiscard]] SurfaceFeedback<Sf, Law> surface_feedback(Sf surface, Law law) {
+  return {std::move(surface), std::move(law)};
+}
+
+}  // namespace hosm

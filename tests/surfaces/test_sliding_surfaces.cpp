@@ -1,0 +1,324 @@
+// TerminalSurface, NonsingularTerminalSurface, FastTerminalSurface, IntegralSlidingSurface,
+// PIDSurface and SurfaceFeedback: include/hosm/surfaces/sliding_surfaces.hpp.
+#include "support/conformance.hpp"
+
+#include <hosm/controllers/discrete_lqr.hpp>
+#include <hosm/controllers/linear.hpp>
+#include <hosm/controllers/sampled_controller.hpp>
+#include <hosm/controllers/sum.hpp>
+#include <hosm/controllers/super_twisting.hpp>
+#include <hosm/plants/double_integrator.hpp>
+#include <hosm/sim/sampled_data_loop.hpp>
+#include <hosm/surfaces/sliding_surfaces.hpp>
+
+#include <catch2/catch_template_test_macros.hpp>
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+using Catch::Matchers::ContainsSubstring;
+using hosm::FastTerminalSurface;
+using hosm::IntegralSlidingSurface;
+using hosm::NonsingularTerminalSurface;
+using hosm::PIDSurface;
+using hosm::TerminalSurface;
+
+namespace {
+
+/// |a − b| ≤ n ulps of the scale.
+template <class S>
+bool near(S a, S b, S scale, S n = S(8)) {
+  return std::abs(a - b) <= n * std::numeric_limits<S>::epsilon() * scale;
+}
+
+template <class S>
+bool same_bits(S a, S b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("terminal surfaces: sigma at chosen points", "[surfaces]", float, double) {
+  using S = TestType;
+  // σ = ė + β·sig(e)^(q/p): β = 2, q/p = 1/3; sig(−8)^(1/3) = −2.
+  const TerminalSurface<S> tsm(S(2), 1, 3);
+  CHECK(near(tsm.sigma(S(-8), S(0.5)), S(0.5) - S(4), S(4)));
+  CHECK(near(tsm.sigma(S(27), S(-1)), S(-1) + S(6), S(6)));
+  // q/p = 3/5 through pow: 32^(3/5) = 8.
+  const TerminalSurface<S> tsm35(S(0.5), 3, 5);
+  CHECK(near(tsm35.sigma(S(32), S(1)), S(1) + S(4), S(5)));
+  CHECK(near(tsm35.sigma(S(-32), S(0)), S(-4), S(4)));
+  // At e = 0 (and a subnormal e, flushed) σ = ė.
+  CHECK(tsm.sigma(S(0), S(0.25)) == S(0.25));
+  CHECK(tsm.sigma(std::numeric_limits<S>::denorm_min(), S(0.25)) == S(0.25));
+
+  // σ = e + (1/β)·sig(ė)^(p/q): β = 2, p/q = 5/3; sig(−8)^(5/3) = −32.
+  const NonsingularTerminalSurface<S> ntsm(S(2), 5, 3);
+  CHECK(near(ntsm.sigma(S(1), S(-8)), S(1) - S(16), S(16)));
+  CHECK(near(ntsm.sigma(S(-0.5), S(27)), S(-0.5) + S(243) / S(2), S(122)));
+  CHECK(ntsm.sigma(S(0.75), S(0)) == S(0.75));
+  // On σ = 0 it is the terminal surface ė = −β^(q/p)·sig(e)^(q/p): e = −1 gives ė = β^(3/5).
+  const S edot_on = std::pow(S(2), S(3) / S(5));
+  CHECK(std::abs(ntsm.sigma(S(-1), edot_on)) < S(1e-5));
+
+  // σ = ė + α·e + β·sig(e)^(q/p): α = 3, β = 2, q/p = 1/3.
+  const FastTerminalSurface<S> ftsm(S(3), S(2), 1, 3);
+  CHECK(near(ftsm.sigma(S(-8), S(1)), S(1) - S(24) - S(4), S(28)));
+  CHECK(near(ftsm.sigma(S(0.125), S(0)), S(0.375) + S(1), S(2)));
+  // Near e = 0 the fractional term dominates, far from it the linear one.
+  CHECK(S(2) * std::cbrt(S(1e-6)) > S(100) * (S(3) * S(1e-6)));
+  CHECK(S(3) * S(1e3) > S(10) * (S(2) * std::cbrt(S(1e3))));
+}
+
+TEST_CASE("terminal surfaces: bad gains are rejected naming the parameter and its value",
+          "[surfaces][config]") {
+  REQUIRE_THROWS_WITH((TerminalSurface<double>(-1.0, 1, 3)),
+                      ContainsSubstring("TerminalSurface: parameter 'beta'") &&
+                          ContainsSubstring("-1"));
+  REQUIRE_THROWS_WITH((TerminalSurface<double>(1.0, 2, 3)), ContainsSubstring("'q'"));
+  REQUIRE_THROWS_WITH((TerminalSurface<float>(1.0f, 3, 3)), ContainsSubstring("'p'"));
+  const hosm::ConfigStatus even_p = TerminalSurface<double>::check(1.0, 1, 4);
+  REQUIRE_FALSE(even_p.ok());
+  CHECK(std::string(even_p.parameter) == "p");
+  CHECK(even_p.value == 4.0);
+  CHECK(TerminalSurface<double>::check(1.0, 1, 3).ok());
+  CHECK_FALSE(TerminalSurface<double>::check(std::nan(""), 1, 3).ok());
+
+  // 1 < p/q < 2: 7/3 and 3/3 fail on 'p', 5/3 passes.
+  const hosm::ConfigStatus wide = NonsingularTerminalSurface<double>::check(1.0, 7, 3);
+  REQUIRE_FALSE(wide.ok());
+  CHECK(std::string(wide.parameter) == "p");
+  CHECK(wide.value == 7.0);
+  CHECK_THAT(wide.message(), ContainsSubstring("p/q < 2"));
+  CHECK_FALSE(NonsingularTerminalSurface<double>::check(1.0, 3, 3).ok());
+  CHECK(std::string(NonsingularTerminalSurface<double>::check(1.0, 5, -3).parameter) == "q");
+  CHECK(NonsingularTerminalSurface<double>::check(1.0, 5, 3).ok());
+  CHECK(NonsingularTerminalSurface<double>::check(1.0, 9, 7).ok());
+  REQUIRE_THROWS_WITH((NonsingularTerminalSurface<double>(0.0, 5, 3)),
+                      ContainsSubstring("NonsingularTerminalSurface: parameter 'beta'"));
+
+  REQUIRE_THROWS_WITH((FastTerminalSurface<double>(0.0, 1.0, 1, 3)),
+                      ContainsSubstring("FastTerminalSurface: parameter 'alpha'"));
+  REQUIRE_THROWS_WITH((FastTerminalSurface<double>(1.0, -2.5, 1, 3)),
+                      ContainsSubstring("'beta'") && ContainsSubstring("-2.5"));
+  CHECK(std::string(FastTerminalSurface<double>::check(1.0, 1.0, 5, 3).parameter) == "p");
+
+  REQUIRE_THROWS_WITH((IntegralSlidingSurface<double>(-1.0, 1.0)),
+                      ContainsSubstring("IntegralSlidingSurface: parameter 'c'"));
+  REQUIRE_THROWS_WITH((IntegralSlidingSurface<float>(1.0f, 0.0f)),
+                      ContainsSubstring("'ki'") && ContainsSubstring("got 0"));
+  REQUIRE_THROWS_WITH((PIDSurface<double>(1.0, 1.0, -3.0)),
+                      ContainsSubstring("PIDSurface: parameter 'kd'") && ContainsSubstring("-3"));
+  CHECK(std::string(PIDSurface<double>::check(0.0, 1.0, 1.0).parameter) == "kp");
+  CHECK(std::string(PIDSurface<double>::check(1.0, std::numeric_limits<double>::infinity(), 1.0)
+                        .parameter) == "ki");
+
+  // set_gains(bad) changes nothing.
+  TerminalSurface<double> tsm(2.0, 1, 3);
+  CHECK_FALSE(tsm.set_gains({2.0, 1, 2}).ok());
+  CHECK(tsm.gains() == TerminalSurface<double>::Gains{2.0, 1, 3});
+  REQUIRE(tsm.set_gains({1.0, 3, 5}).ok());
+  CHECK(std::abs(tsm.sigma(32.0, 0.0) - 8.0) < 1e-12);
+}
+
+TEMPLATE_TEST_CASE("integral surfaces: sigma against its definition, a running sum of T*e",
+                   "[surfaces][integral]", float, double) {
+  using S = TestType;
+  const S T = S(1e-3);
+  const S w = S(3);
+  IntegralSlidingSurface<S> ism(S(4), S(3));
+  PIDSurface<S> pid(S(2), S(5), S(0.5));
+  S z_ref = S(0);     // the running sum T·Σ_{j<k} e_j, kept here
+  double z64 = 0.0;   // the same in double
+  bool sigma_ok = true;
+  bool pid_ok = true;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const S t = static_cast<S>(k) * T;
+    const S e = std::cos(w * t) + S(0.25);
+    const S edot = -w * std::sin(w * t);
+    const S s = ism.sigma(e, edot);
+    const S scale = std::abs(edot) + S(4) * std::abs(e) + S(3) * std::abs(z_ref);
+    sigma_ok = sigma_ok && near(s, edot + S(4) * e + S(3) * z_ref, scale);
+    const S sp = pid.sigma(e, edot);
+    const S pscale = S(2) * std::abs(e) + S(5) * std::abs(z_ref) + S(0.5) * std::abs(edot);
+    pid_ok = pid_ok && near(sp, S(2) * e + S(5) * z_ref + S(0.5) * edot, pscale);
+    ism.advance(e, T);
+    pid.advance(e, T);
+    z_ref += T * e;
+    z64 += static_cast<double>(T) * static_cast<double>(e);
+  }
+  CHECK(sigma_ok);
+  CHECK(pid_ok);
+  CAPTURE(ism.integral(), z_ref, z64);
+  // The two surfaces integrate the same sum, and it is the running sum of the test.
+  CHECK(ism.integral() == pid.integral());
+  CHECK(std::abs(ism.integral() - z_ref) <= S(64) * std::numeric_limits<S>::epsilon() * S(n) * T);
+  // The left rectangle rule against the exact integral of e = cos(ωt) + 1/4 on [0, t_n]:
+  // Σ_{j<n} T·e_j = ∫e + (T/2)·(e(0) − e(t_n)) + O(t_n·T²·ω²/12) (trapezoid error).
+  const double tn = static_cast<double>(n) * 1e-3;
+  const double exact = std::sin(3.0 * tn) / 3.0 + 0.25 * tn;
+  const double endpoint = 0.5e-3 * ((1.0 + 0.25) - (std::cos(3.0 * tn) + 0.25));
+  CHECK(std::abs(z64 - (exact + endpoint)) <= tn * 1e-6 * 9.0 / 12.0 + 1e-9);
+  // The right rectangle rule (z including e_k) would be off by T·(e(t_n) − e(0)), > 1e-4 here.
+  CHECK(std::abs(endpoint) > 1e-4);
+  // reset: z = 0.
+  ism.reset();
+  CHECK(ism.integral() == S(0));
+  CHECK(ism.sigma(S(1), S(2)) == S(2) + S(4));
+}
+
+TEMPLATE_TEST_CASE("integral surfaces: state and set_state continue bit for bit", "[surfaces]",
+                   float, double) {
+  using S = TestType;
+  const S T = S(1e-3);
+  const auto e_at = [](int k) { return std::sin(S(0.01) * static_cast<S>(k)) - S(0.3); };
+  const auto edot_at = [](int k) { return std::cos(S(0.02) * static_cast<S>(k)); };
+  PIDSurface<S> a(S(1), S(2), S(3));
+  for (int k = 0; k < 500; ++k) a.advance(e_at(k), T);
+  const auto snapshot = a.state();
+  std::vector<S> uninterrupted;
+  for (int k = 500; k < 1000; ++k) {
+    uninterrupted.push_back(a.sigma(e_at(k), edot_at(k)));
+    a.advance(e_at(k), T);
+  }
+  PIDSurface<S> b(S(1), S(2), S(3));
+  for (int k = 0; k < 300; ++k) b.advance(S(5), T);  // another history
+  b.set_state(snapshot);
+  CHECK(b.state() == snapshot);
+  bool same = true;
+  for (int k = 500; k < 1000; ++k) {
+    same = same && same_bits(b.sigma(e_at(k), edot_at(k)), uninterrupted[std::size_t(k - 500)]);
+    b.advance(e_at(k), T);
+  }
+  CHECK(same);
+  CHECK(b.state() == a.state());
+  // Good gains keep the integral.
+  REQUIRE(b.set_gains({S(2), S(2), S(2)}).ok());
+  CHECK(b.state() == a.state());
+  // The integral can start where σ(0) = 0 (no reaching phase).
+  IntegralSlidingSurface<S> ism(S(4), S(2));
+  ism.set_state({S(-(S(1) + S(4) * S(0.5)) / S(2))});
+  CHECK(ism.sigma(S(0.5), S(1)) == S(0));
+}
+
+TEST_CASE("sliding surfaces: a Vector3d surface is its channels as scalar surfaces bit for bit",
+          "[surfaces][vector]") {
+  using V = Eigen::Vector3d;
+  const double T = 1e-3;
+  const TerminalSurface<V> tsm(2.0, 3, 5);
+  const NonsingularTerminalSurface<V> ntsm(1.5, 5, 3);
+  const FastTerminalSurface<V> ftsm(1.0, 2.0, 1, 3);
+  IntegralSlidingSurface<V> ism(4.0, 3.0);
+  PIDSurface<V> pid(2.0, 1.0, 0.5);
+  std::vector<IntegralSlidingSurface<double>> ism1(3, IntegralSlidingSurface<double>(4.0, 3.0));
+  std::vector<PIDSurface<double>> pid1(3, PIDSurface<double>(2.0, 1.0, 0.5));
+  bool same = true;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * T;
+    const V e(std::sin(5 * t) - 0.1, 1e-310, -2.0 * std::cos(3 * t));
+    const V edot(0.3 - t, std::cos(7 * t), 0.0);
+    const V s[] = {tsm.sigma(e, edot), ntsm.sigma(e, edot), ftsm.sigma(e, edot),
+                   ism.sigma(e, edot), pid.sigma(e, edot)};
+    for (int i = 0; i < 3; ++i) {
+      const double one[] = {TerminalSurface<double>(2.0, 3, 5).sigma(e[i], edot[i]),
+                            NonsingularTerminalSurface<double>(1.5, 5, 3).sigma(e[i], edot[i]),
+                            FastTerminalSurface<double>(1.0, 2.0, 1, 3).sigma(e[i], edot[i]),
+                            ism1[std::size_t(i)].sigma(e[i], edot[i]),
+                            pid1[std::size_t(i)].sigma(e[i], edot[i])};
+      for (int j = 0; j < 5; ++j) same = same && same_bits(s[j][i], one[j]);
+      ism1[std::size_t(i)].advance(e[i], T);
+      pid1[std::size_t(i)].advance(e[i], T);
+    }
+    ism.advance(e, T);
+    pid.advance(e, T);
+  }
+  CHECK(same);
+  CHECK(ism.integral()[1] == 0.0);  // the subnormal channel was flushed
+  CHECK(std::abs(ism.integral()[0] - ism1[0].integral()) == 0.0);
+}
+
+// --- Closed loop on the double integrator ------------------------------------------------
+
+namespace {
+
+/// d(t) = 0.4 + 0.3·sin(2t): a constant load and a smooth part.
+struct Push {
+  template <class S>
+  S operator()(S t) const noexcept {
+    return S(0.4) + S(0.3) * std::sin(S(2) * t);
+  }
+};
+
+struct Band {
+  double max_abs_e = 0;      // max |e| over the last 2 s
+  double max_abs_edot = 0;   // max |ė| over the last 2 s
+  double max_abs_sigma = 0;  // max |σ| over the last 2 s
+  double e0 = 0;             // |e(0)|
+};
+
+/// ÿ = u + d(t) from (1, 0), regulated to 0 through `surface` by −10·σ + super-twisting on σ,
+/// T = 1 ms, 10 Euler sub-steps, 10 s.
+template <class S, class Surface>
+Band run_double_integrator(Surface surface, S rho1 = S(3), S rho0 = S(4)) {
+  using X = Eigen::Matrix<S, 2, 1>;
+  const S T = S(1e-3);
+  auto law = hosm::Linear<S>(S(10)) + hosm::SuperTwisting<S>(rho1, rho0);
+  auto controller = hosm::sampled(hosm::surface_feedback(surface, law), T);
+  hosm::DoubleIntegrator<S, Push> plant(X(S(1), S(0)), Push{});
+  auto loop = hosm::make_loop<hosm::Euler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
+                                           10);
+  Band b;
+  b.e0 = double(std::abs(plant.initial_state()[0]));
+  loop.run(S(10), [&](const auto& s) {
+    if (s.time < S(8)) return;
+    const hosm::Sample<X> sample{s.index, s.time, s.sigma, T};
+    b.max_abs_e = std::max(b.max_abs_e, double(std::abs(s.plant_state[0])));
+    b.max_abs_edot = std::max(b.max_abs_edot, double(std::abs(s.plant_state[1])));
+    b.max_abs_sigma = std::max(
+        b.max_abs_sigma, double(std::abs(s.controller.law().surface_value(sample))));
+  });
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("closed loop: each surface drives the double integrator to e = 0", "[surfaces][loop]") {
+  // The same law (−10·σ + super-twisting ρ1 = 3, ρ0 = 4) on every surface, e(0) = 1, the
+  // band measured over t ∈ [8, 10] s (figures in the comments, x86-64 g++ 12 -O0; the bounds
+  // leave a factor of about 5).
+  const Band tsm = run_double_integrator<double>(TerminalSurface<double>(2.0, 3, 5));
+  const Band ntsm = run_double_integrator<double>(NonsingularTerminalSurface<double>(1.0, 9, 7));
+  const Band ftsm = run_double_integrator<double>(FastTerminalSurface<double>(2.0, 1.0, 3, 5));
+  const Band ism = run_double_integrator<double>(IntegralSlidingSurface<double>(4.0, 4.0));
+  const Band pid = run_double_integrator<double>(PIDSurface<double>(6.0, 8.0, 2.0));
+  const Band ism_float = run_double_integrator<float>(IntegralSlidingSurface<float>(4.0f, 4.0f));
+  CHECK(tsm.e0 == 1.0);
+  CAPTURE(tsm.max_abs_e, tsm.max_abs_sigma, ntsm.max_abs_e, ntsm.max_abs_sigma, ftsm.max_abs_e,
+          ftsm.max_abs_sigma, ism.max_abs_e, ism.max_abs_sigma, pid.max_abs_e, pid.max_abs_sigma,
+          ism_float.max_abs_e, ism_float.max_abs_sigma);
+  // Linear-type surfaces: super-twisting keeps |σ| ~ T² (measured 6.1e-6), e follows.
+  CHECK(ism.max_abs_sigma < 3e-5);  // 6.13e-6
+  CHECK(ism.max_abs_e < 1e-5);      // 1.94e-6
+  CHECK(pid.max_abs_sigma < 6e-5);  // 1.20e-5
+  CHECK(pid.max_abs_e < 2.5e-5);    // 4.74e-6
+  CHECK(ism_float.max_abs_sigma < 3e-5);  // 6.11e-6
+  CHECK(ism_float.max_abs_e < 1e-5);      // 1.92e-6
+  // Terminal surfaces: σ̇ carries β·(q/p)·|e|^(q/p−1)·ė, whose derivative is unbounded at
+  // e = 0, beyond super-twisting's assumption: σ's band is wider, e's still small.
+  CHECK(tsm.max_abs_sigma < 2e-3);  // 3.81e-4
+  CHECK(tsm.max_abs_e < 2.5e-6);    // 4.97e-7
+  CHECK(ftsm.max_abs_sigma < 5e-4); // 8.72e-5
+  CHECK(ftsm.max_abs_e < 1e-6);     // 1.06e-7
+  // Nonsingular: u enters σ̇ with the factor (p/(q·β))·|ė|^(p/q−1), small near ė = 0.
+  CHECK(ntsm.max_abs_sigma < 5e-5);  // 8.56e-6
+  CHECK(ntsm.max_abs_e < 1e-5);      // 1.18e-6
+}

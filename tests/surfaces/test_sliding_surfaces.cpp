@@ -322,3 +322,116 @@ TEST_CASE("closed loop: each surface drives the double integrator to e = 0", "[s
   CHECK(ntsm.max_abs_sigma < 5e-5);  // 8.56e-6
   CHECK(ntsm.max_abs_e < 1e-5);      // 1.18e-6
 }
+
+// --- The conformance properties, through SurfaceFeedback -----------------------------------
+
+namespace {
+
+/// SurfaceFeedback<Sf, SuperTwisting<V>>, built from its gains.
+template <class V, class Sf>
+struct FeedbackCase {
+  using S = hosm::scalar_of<V>;
+  using type = hosm::SurfaceFeedback<Sf, hosm::SuperTwisting<V>>;
+  using Gains = typename type::Gains;
+  static type make(const Gains& g) {
+    return hosm::surface_feedback(Sf(g.surface), hosm::SuperTwisting<V>(g.law.rho1, g.law.rho0));
+  }
+};
+
+template <class V>
+struct TerminalCase : FeedbackCase<V, TerminalSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, TerminalSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(2), 3, 5}}; }
+  static Gains other_gains() { return {{S(1.05), S(1.4)}, {S(1), 1, 3}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(2), 3, 4}}; }
+  static constexpr const char* bad_parameter = "p";
+};
+
+template <class V>
+struct NonsingularTerminalCase : FeedbackCase<V, NonsingularTerminalSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, NonsingularTerminalSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(2), 5, 3}}; }
+  static Gains other_gains() { return {{S(2), S(1)}, {S(1), 7, 5}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(-2), 5, 3}}; }
+  static constexpr const char* bad_parameter = "beta";
+};
+
+template <class V>
+struct FastTerminalCase : FeedbackCase<V, FastTerminalSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, FastTerminalSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(2), S(1), 3, 5}}; }
+  static Gains other_gains() { return {{S(1.05), S(1.4)}, {S(3), S(0.5), 1, 3}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(0), S(1), 3, 5}}; }
+  static constexpr const char* bad_parameter = "alpha";
+};
+
+template <class V>
+struct IntegralSlidingCase : FeedbackCase<V, IntegralSlidingSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, IntegralSlidingSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(4), S(3)}}; }
+  static Gains other_gains() { return {{S(1.05), S(1.4)}, {S(2), S(8)}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(4), S(-3)}}; }
+  static constexpr const char* bad_parameter = "ki";
+};
+
+template <class V>
+struct PIDSurfaceCase : FeedbackCase<V, PIDSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, PIDSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(2), S(5), S(0.5)}}; }
+  static Gains other_gains() { return {{S(1.05), S(1.4)}, {S(3), S(1), S(1)}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(2), S(5), S(0)}}; }
+  static constexpr const char* bad_parameter = "kd";
+};
+
+}  // namespace
+
+namespace conf = hosm::test::conformance;
+
+// Every property of tests/support/conformance.hpp that applies to a control law (the
+// channel-independence one compares against Case<scalar>, which a stacked (e, ė) signal has
+// not: the Vector3d test above covers it for the surfaces).
+TEMPLATE_PRODUCT_TEST_CASE("conformance: SurfaceFeedback on each surface", "[surfaces][conformance]",
+                           (TerminalCase, NonsingularTerminalCase, FastTerminalCase,
+                            IntegralSlidingCase, PIDSurfaceCase),
+                           (float, double)) {
+  conf::check_api<TestType>();
+  conf::check_gains_validation<TestType>();
+  conf::check_reset<TestType>();
+  conf::check_determinism<TestType>();
+  conf::check_bad_gains_change_nothing<TestType>();
+  conf::check_good_gains_keep_state<TestType>();
+  conf::check_state_round_trip<TestType>();
+  conf::check_sampled_controller<TestType>();
+}
+
+TEST_CASE("conformance: SurfaceFeedback on a Vector3d integral surface", "[surfaces][conformance]") {
+  using Case = IntegralSlidingCase<Eigen::Vector3d>;
+  conf::check_state_round_trip<Case>();
+  conf::check_good_gains_keep_state<Case>();
+  conf::check_sampled_controller<Case>();
+  // The law's channel i runs on rows i (e) and 3 + i (ė): against three scalar feedbacks.
+  auto vec = Case::make(Case::gains());
+  std::vector<IntegralSlidingCase<double>::type> one(
+      3, IntegralSlidingCase<double>::make(IntegralSlidingCase<double>::gains()));
+  bool same = true;
+  for (int k = 0; k < 300; ++k) {
+    using X6 = Eigen::Matrix<double, 6, 1>;
+    const X6 x = conf::signal_at<X6>(k);
+    const hosm::Sample<X6> s{k, k * 1e-3, x, 1e-3};
+    const X6 u = vec.output(s);
+    vec.advance(s, u);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector2d xi(x[i], x[3 + i]);
+      const hosm::Sample<Eigen::Vector2d> si{k, k * 1e-3, xi, 1e-3};
+      const Eigen::Vector2d ui = one[std::size_t(i)].output(si);
+      one[std::size_t(i)].advance(si, ui);
+      same = same && same_bits(u[i], ui[0]) && u[3 + i] == 0.0;
+    }
+  }
+  CHECK(same);
+}

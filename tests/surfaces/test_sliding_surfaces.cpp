@@ -18,11 +18,27 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <string>
 #include <vector>
+
+// Counts the plain global operator new of this executable (the nothrow form calls it; Eigen's
+// fixed-size types never allocate), for the hot-path test below.
+namespace {
+std::atomic<long> g_news{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  g_news.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using Catch::Matchers::ContainsSubstring;
 using hosm::FastTerminalSurface;
@@ -434,4 +450,33 @@ TEST_CASE("conformance: SurfaceFeedback on a Vector3d integral surface", "[surfa
     }
   }
   CHECK(same);
+}
+
+TEST_CASE("sliding surfaces: the closed-loop hot path allocates nothing", "[surfaces][allocation]") {
+  using S = double;
+  using X = Eigen::Matrix<S, 2, 1>;
+  const S T = S(1e-3);
+  auto law = hosm::Linear<S>(S(10)) + hosm::SuperTwisting<S>(S(3), S(4));
+  auto controller =
+      hosm::sampled(hosm::surface_feedback(PIDSurface<S>(S(6), S(8), S(2)), law), T);
+  hosm::DoubleIntegrator<S, Push> plant(X(S(1), S(0)), Push{});
+  auto loop = hosm::make_loop<hosm::Euler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
+                                           10);
+  auto vector_feedback =
+      IntegralSlidingCase<Eigen::Vector3d>::make(IntegralSlidingCase<Eigen::Vector3d>::gains());
+  const long before = g_news.load();
+  for (int k = 0; k < 2000; ++k) loop.step();
+  double sum = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    using X6 = Eigen::Matrix<double, 6, 1>;
+    const hosm::Sample<X6> s{k, k * 1e-3, X6::Constant(std::sin(k * 1e-2)), 1e-3};
+    const X6 u = vector_feedback.output(s);
+    vector_feedback.advance(s, u);
+    sum += u[0];
+  }
+  const long after = g_news.load();
+  CHECK(after - before == 0);
+  CHECK(std::isfinite(sum));
+  CHECK(std::abs(loop.plant_state()[0]) < 1.0);  // it ran: e(0) = 1, decaying
+  CHECK(g_news.load() > 0);                     // the counter counts (Catch2 allocates)
 }

@@ -8,7 +8,7 @@
 /// | `TerminalSurface`            | ė + β·sig(e)^(q/p)                  | Zak 1988; Man, Paplinski & Wu 1994 |
 /// | `NonsingularTerminalSurface` | e + (1/β)·sig(ė)^(p/q)              | Feng, Yu & Man 2002 |
 /// | `FastTerminalSurface`        | ė + α·e + β·sig(e)^(q/p)            | Yu & Man 2002 |
-/// | `IntegralSlidingSurface`     | ė + c·e + k_i·∫e dt                 | Slotine & Li 1991, §7.1 |
+/// | `IntegralSlidingSurface`     | ė + c·e + k_i·∫e dt                 | Slotine & Li 1991, §7.1.1 |
 /// | `PIDSurface`                 | k_p·e + k_i·∫e dt + k_d·ė           | Eker 2006 |
 ///
 /// Every surface is a class template on the signal V (float, double or a fixed-size Eigen
@@ -299,10 +299,10 @@ class FastTerminalSurface {
 };
 
 /// The integral sliding surface σ_k = ė_k + c·e_k + k_i·z_k, z_{k+1} = z_k + T·e_k (z_0 = 0):
-/// Slotine & Li's σ = (d/dt + λ)^n ∫e dt for n = 2 (*Applied Nonlinear Control*, 1991, §7.1,
-/// eq. 7.4), c = 2λ and k_i = λ², with free c, k_i > 0. On σ = 0 the integral w = ∫e obeys
-/// ẅ + c·ẇ + k_i·w = 0 (Hurwitz for c, k_i > 0), so e → 0 with no steady-state error under a
-/// constant disturbance. z really integrates: it advances once per controller sample with the
+/// Slotine & Li's σ = (d/dt + λ)^n ∫e dt for a plant of order n = 2 (*Applied Nonlinear
+/// Control*, 1991, §7.1.1), c = 2λ and k_i = λ², with free c, k_i > 0. On σ = 0 the integral
+/// w = ∫e obeys ẅ + c·ẇ + k_i·w = 0 (Hurwitz for c, k_i > 0), so e → 0 with no steady-state
+/// error under a constant disturbance. z really integrates: it advances once per controller sample with the
 /// held period T (left rectangle rule), never with an internal step. `set_state` can start z
 /// where σ(0) = 0 (no reaching phase, Slotine & Li's remark). Flushes subnormal z.
 template <Signal V>

@@ -21,6 +21,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
@@ -29,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include <concepts>
 #include <tuple>
 #include <utility>
 
@@ -44,20 +46,125 @@ namespace detail {
       config::require(p % 2 == 1 && p > q, component, "p", p, "an odd integer > q"));
 }
 
+/// What the three terminal surfaces share: gains G (with `check()` and the fractional
+/// `exponent()`), the exponent kept as S, no state.
+template <Signal V, class G>
+class FractionalSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+  /// The gains.
+  using Gains = G;
+  /// Stateless: the state is empty.
+  struct State {
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Stateless: nothing to advance.
+  void advance(const V&, scalar_type) noexcept {}
+  /// Stateless: nothing to reset.
+  void reset() noexcept {}
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      g_ = g;
+      exponent_ = g.exponent();
+    }
+    return status;
+  }
+  /// Stateless: the snapshot is empty.
+  [[nodiscard]] State state() const noexcept { return {}; }
+  /// Stateless: nothing to put back.
+  void set_state(const State&) noexcept {}
+
+ protected:
+  /// Precondition: `g.check()` (else std::invalid_argument naming the parameter).
+  explicit FractionalSurface(const Gains& g) { enforce(set_gains(g)); }
+  Gains g_{};
+  scalar_type exponent_{};
+};
+
 /// The integral state of an integral surface: z_{k+1} = z_k + T·e_k (left rectangle rule),
-/// flushed of subnormals as every integrating state of hosm (core/math.hpp).
+/// flushed of subnormals as every integrating state of hosm (`apply_clamp`, core/integral_clamp.hpp).
 template <Signal V>
 struct ErrorIntegral {
   /// z_k = T·Σ_{j<k} e_j.
   V integral = zero_signal<V>();
   /// z_{k+1} = z_k + T·e_k.
   void advance(const V& e, scalar_of<V> T) noexcept {
-    integral = flush_subnormal(V(integral + T * e));
+    integral = V(integral + T * e);
+    apply_clamp(NoIntegralClamp{}, integral);
   }
   /// Member-by-member comparison.
   bool operator==(const ErrorIntegral&) const = default;
 };
+
+/// What the two integral surfaces share: gains G (with `check()`) and the integral z of e.
+template <Signal V, class G>
+class IntegratingSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+  /// The gains.
+  using Gains = G;
+  /// The integral z_k.
+  using State = ErrorIntegral<V>;
+
+  /// z_{k+1} = z_k + T·e_k, T the sample's held period.
+  void advance(const V& e, scalar_type T) noexcept { z_.advance(e, T); }
+  /// z = 0.
+  void reset() noexcept { z_ = {}; }
+  /// z_k.
+  [[nodiscard]] const V& integral() const noexcept { return z_.integral; }
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
+  /// nothing. The integral is kept.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) g_ = g;
+    return status;
+  }
+  /// A snapshot of z.
+  [[nodiscard]] State state() const noexcept { return z_; }
+  /// Puts a snapshot back.
+  void set_state(const State& s) noexcept { z_ = s; }
+
+ protected:
+  /// Precondition: `g.check()` (else std::invalid_argument naming the parameter).
+  explicit IntegratingSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  Gains g_;
+  State z_{};
+};
 }  // namespace detail
+
+/// The gains of `TerminalSurface`: β, q, p.
+template <std::floating_point S>
+struct TerminalSurfaceGains {
+  /// β > 0.
+  S beta;
+  /// Numerator q of the exponent q/p (odd, ≥ 1).
+  int q;
+  /// Denominator p of the exponent q/p (odd, > q).
+  int p;
+  /// β finite and > 0, q and p odd with 1 ≤ q < p.
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(config::positive("TerminalSurface", "beta", beta),
+                               detail::terminal_exponent("TerminalSurface", q, p));
+  }
+  /// q/p.
+  [[nodiscard]] S exponent() const noexcept { return static_cast<S>(q) / static_cast<S>(p); }
+  /// Member-by-member comparison.
+  bool operator==(const TerminalSurfaceGains&) const = default;
+};
 
 /// The terminal sliding surface σ = ė + β·sig(e)^(q/p), β > 0, p > q odd positive integers
 /// (Zak, "Terminal attractors for addressable memory in neural networks", Phys. Lett. A 133,
@@ -65,42 +172,21 @@ struct ErrorIntegral {
 /// robotic manipulators", IEEE TAC 39(12), 1994). On σ = 0, ė = −β·sig(e)^(q/p) reaches e = 0
 /// in the finite time |e(0)|^(1−q/p) / (β·(1 − q/p)). Singular: dσ/dt = ë + β·(q/p)·|e|^(q/p−1)·ė
 /// is unbounded as e → 0 with ė ≠ 0, so a law that enforces σ = 0 needs unbounded control
-/// there (why the nonsingular surface exists). Stateless. Models the surface interface of
-/// `SurfaceFeedback`.
+/// there (why the nonsingular surface exists). Stateless. Models ErrorSurface.
 template <Signal V>
-class TerminalSurface {
+class TerminalSurface : public detail::FractionalSurface<V, TerminalSurfaceGains<scalar_of<V>>> {
+  using Base = detail::FractionalSurface<V, TerminalSurfaceGains<scalar_of<V>>>;
+
  public:
-  /// The signal: one channel per row.
-  using signal_type = V;
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
-
   /// β, q, p.
-  struct Gains {
-    /// β > 0.
-    scalar_type beta;
-    /// Numerator q of the exponent q/p (odd, ≥ 1).
-    int q;
-    /// Denominator p of the exponent q/p (odd, > q).
-    int p;
-    /// β finite and > 0, q and p odd with 1 ≤ q < p.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(config::positive("TerminalSurface", "beta", beta),
-                                 detail::terminal_exponent("TerminalSurface", q, p));
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
-  /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using Gains = TerminalSurfaceGains<scalar_type>;
 
   /// Precondition: `Gains{beta, q, p}.check()` (else std::invalid_argument naming the parameter).
-  TerminalSurface(scalar_type beta, int q, int p) : TerminalSurface(Gains{beta, q, p}) {}
+  TerminalSurface(scalar_type beta, int q, int p) : Base(Gains{beta, q, p}) {}
   /// Precondition: `g.check()`.
-  explicit TerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  explicit TerminalSurface(const Gains& g) : Base(g) {}
   /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type beta, int q, int p) noexcept {
     return Gains{beta, q, p}.check();
@@ -108,80 +194,55 @@ class TerminalSurface {
 
   /// σ = ė + β·sig(e)^(q/p), channel by channel.
   [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
-    return V(edot + g_.beta * sig(e, exponent_));
+    return V(edot + this->g_.beta * sig(e, this->exponent_));
   }
-  /// Stateless: nothing to advance.
-  void advance(const V&, scalar_type) noexcept {}
-  /// Stateless: nothing to reset.
-  void reset() noexcept {}
+};
 
-  /// The gains now.
-  [[nodiscard]] Gains gains() const noexcept { return g_; }
-  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
-  ConfigStatus set_gains(const Gains& g) noexcept {
-    const ConfigStatus status = g.check();
-    if (status.ok()) {
-      g_ = g;
-      exponent_ = static_cast<scalar_type>(g.q) / static_cast<scalar_type>(g.p);
-    }
-    return status;
+/// The gains of `NonsingularTerminalSurface`: β, p, q.
+template <std::floating_point S>
+struct NonsingularTerminalSurfaceGains {
+  /// β > 0.
+  S beta;
+  /// Numerator p of the exponent p/q (odd).
+  int p;
+  /// Denominator q of the exponent p/q (odd, ≥ 1).
+  int q;
+  /// β finite and > 0; q, p odd with q < p < 2·q.
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(
+        config::positive("NonsingularTerminalSurface", "beta", beta),
+        detail::terminal_exponent("NonsingularTerminalSurface", q, p),
+        config::require(p < 2 * q, "NonsingularTerminalSurface", "p", p, "< 2*q (1 < p/q < 2)"));
   }
-  /// Stateless: the snapshot is empty.
-  [[nodiscard]] State state() const noexcept { return {}; }
-  /// Stateless: nothing to put back.
-  void set_state(const State&) noexcept {}
-
- private:
-  Gains g_{};
-  scalar_type exponent_{};
+  /// p/q.
+  [[nodiscard]] S exponent() const noexcept { return static_cast<S>(p) / static_cast<S>(q); }
+  /// Member-by-member comparison.
+  bool operator==(const NonsingularTerminalSurfaceGains&) const = default;
 };
 
 /// The nonsingular terminal sliding surface σ = e + (1/β)·sig(ė)^(p/q), β > 0, p > q odd
 /// positive integers with 1 < p/q < 2 (Feng, Yu & Man, "Non-singular terminal sliding mode
-/// control of rigid manipulators", Automatica 38, 2002, 2159–2167, eq. 5). On σ = 0 it is the
-/// terminal surface ė = −β^(q/p)·sig(e)^(q/p) (the same finite-time convergence), but
+/// control of rigid manipulators", Automatica 38, 2002, 2159–2167). On σ = 0 it is the terminal
+/// surface ė = −β^(q/p)·sig(e)^(q/p) (the same finite-time convergence), but
 /// dσ/dt = ė + (p/(q·β))·|ė|^(p/q−1)·ë has no negative power: the control enters with the
 /// bounded factor |ė|^(p/q−1) and no singularity at e = 0. Feng et al.'s own law adds
 /// −β·(q/p)·sig(ė)^(2−p/q) (the equivalent control of ÿ = u); a law on σ alone still reaches
-/// the surface because ė = 0 with σ ≠ 0 is not an attractor. Stateless.
+/// the surface because ė = 0 with σ ≠ 0 is not an attractor. Stateless. Models ErrorSurface.
 template <Signal V>
-class NonsingularTerminalSurface {
+class NonsingularTerminalSurface
+    : public detail::FractionalSurface<V, NonsingularTerminalSurfaceGains<scalar_of<V>>> {
+  using Base = detail::FractionalSurface<V, NonsingularTerminalSurfaceGains<scalar_of<V>>>;
+
  public:
-  /// The signal: one channel per row.
-  using signal_type = V;
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
-
   /// β, p, q.
-  struct Gains {
-    /// β > 0.
-    scalar_type beta;
-    /// Numerator p of the exponent p/q (odd).
-    int p;
-    /// Denominator q of the exponent p/q (odd, ≥ 1).
-    int q;
-    /// β finite and > 0; q, p odd with q < p < 2·q.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(
-          config::positive("NonsingularTerminalSurface", "beta", beta),
-          detail::terminal_exponent("NonsingularTerminalSurface", q, p),
-          config::require(p < 2 * q, "NonsingularTerminalSurface", "p", p,
-                          "< 2*q (1 < p/q < 2)"));
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
-  /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using Gains = NonsingularTerminalSurfaceGains<scalar_type>;
 
   /// Precondition: `Gains{beta, p, q}.check()` (else std::invalid_argument naming the parameter).
-  NonsingularTerminalSurface(scalar_type beta, int p, int q)
-      : NonsingularTerminalSurface(Gains{beta, p, q}) {}
+  NonsingularTerminalSurface(scalar_type beta, int p, int q) : Base(Gains{beta, p, q}) {}
   /// Precondition: `g.check()`.
-  explicit NonsingularTerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  explicit NonsingularTerminalSurface(const Gains& g) : Base(g) {}
   /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type beta, int p, int q) noexcept {
     return Gains{beta, p, q}.check();
@@ -189,32 +250,31 @@ class NonsingularTerminalSurface {
 
   /// σ = e + (1/β)·sig(ė)^(p/q), channel by channel.
   [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
-    return V(e + sig(edot, exponent_) / g_.beta);
+    return V(e + sig(edot, this->exponent_) / this->g_.beta);
   }
-  /// Stateless: nothing to advance.
-  void advance(const V&, scalar_type) noexcept {}
-  /// Stateless: nothing to reset.
-  void reset() noexcept {}
+};
 
-  /// The gains now.
-  [[nodiscard]] Gains gains() const noexcept { return g_; }
-  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
-  ConfigStatus set_gains(const Gains& g) noexcept {
-    const ConfigStatus status = g.check();
-    if (status.ok()) {
-      g_ = g;
-      exponent_ = static_cast<scalar_type>(g.p) / static_cast<scalar_type>(g.q);
-    }
-    return status;
+/// The gains of `FastTerminalSurface`: α, β, q, p.
+template <std::floating_point S>
+struct FastTerminalSurfaceGains {
+  /// α > 0 (the linear term).
+  S alpha;
+  /// β > 0 (the fractional term).
+  S beta;
+  /// Numerator q of the exponent q/p (odd, ≥ 1).
+  int q;
+  /// Denominator p of the exponent q/p (odd, > q).
+  int p;
+  /// α, β finite and > 0, q and p odd with 1 ≤ q < p.
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(config::positive("FastTerminalSurface", "alpha", alpha),
+                               config::positive("FastTerminalSurface", "beta", beta),
+                               detail::terminal_exponent("FastTerminalSurface", q, p));
   }
-  /// Stateless: the snapshot is empty.
-  [[nodiscard]] State state() const noexcept { return {}; }
-  /// Stateless: nothing to put back.
-  void set_state(const State&) noexcept {}
-
- private:
-  Gains g_{};
-  scalar_type exponent_{};
+  /// q/p.
+  [[nodiscard]] S exponent() const noexcept { return static_cast<S>(q) / static_cast<S>(p); }
+  /// Member-by-member comparison.
+  bool operator==(const FastTerminalSurfaceGains&) const = default;
 };
 
 /// The fast terminal sliding surface σ = ė + α·e + β·sig(e)^(q/p), α, β > 0, p > q odd
@@ -222,46 +282,24 @@ class NonsingularTerminalSurface {
 /// dynamical systems", IEEE TCAS-I 49(2), 2002, 261–264). Far from e = 0 the linear term
 /// dominates (exponential approach), near it the fractional one (finite time): on σ = 0,
 /// e reaches 0 in (p/(α·(p − q)))·ln((α·|e(0)|^((p−q)/p) + β)/β). The same singularity as the
-/// terminal surface: dσ/dt contains β·(q/p)·|e|^(q/p−1)·ė. Stateless.
+/// terminal surface: dσ/dt contains β·(q/p)·|e|^(q/p−1)·ė. Stateless. Models ErrorSurface.
 template <Signal V>
-class FastTerminalSurface {
+class FastTerminalSurface
+    : public detail::FractionalSurface<V, FastTerminalSurfaceGains<scalar_of<V>>> {
+  using Base = detail::FractionalSurface<V, FastTerminalSurfaceGains<scalar_of<V>>>;
+
  public:
-  /// The signal: one channel per row.
-  using signal_type = V;
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
-
   /// α, β, q, p.
-  struct Gains {
-    /// α > 0 (the linear term).
-    scalar_type alpha;
-    /// β > 0 (the fractional term).
-    scalar_type beta;
-    /// Numerator q of the exponent q/p (odd, ≥ 1).
-    int q;
-    /// Denominator p of the exponent q/p (odd, > q).
-    int p;
-    /// α, β finite and > 0, q and p odd with 1 ≤ q < p.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(config::positive("FastTerminalSurface", "alpha", alpha),
-                                 config::positive("FastTerminalSurface", "beta", beta),
-                                 detail::terminal_exponent("FastTerminalSurface", q, p));
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
-  /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using Gains = FastTerminalSurfaceGains<scalar_type>;
 
   /// Precondition: `Gains{alpha, beta, q, p}.check()` (else std::invalid_argument naming the
   /// parameter).
   FastTerminalSurface(scalar_type alpha, scalar_type beta, int q, int p)
-      : FastTerminalSurface(Gains{alpha, beta, q, p}) {}
+      : Base(Gains{alpha, beta, q, p}) {}
   /// Precondition: `g.check()`.
-  explicit FastTerminalSurface(const Gains& g) { enforce(set_gains(g)); }
+  explicit FastTerminalSurface(const Gains& g) : Base(g) {}
   /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type alpha, scalar_type beta, int q,
                                           int p) noexcept {
@@ -270,70 +308,49 @@ class FastTerminalSurface {
 
   /// σ = ė + α·e + β·sig(e)^(q/p), channel by channel.
   [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
-    return V(edot + g_.alpha * e + g_.beta * sig(e, exponent_));
+    return V(edot + this->g_.alpha * e + this->g_.beta * sig(e, this->exponent_));
   }
-  /// Stateless: nothing to advance.
-  void advance(const V&, scalar_type) noexcept {}
-  /// Stateless: nothing to reset.
-  void reset() noexcept {}
+};
 
-  /// The gains now.
-  [[nodiscard]] Gains gains() const noexcept { return g_; }
-  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes nothing.
-  ConfigStatus set_gains(const Gains& g) noexcept {
-    const ConfigStatus status = g.check();
-    if (status.ok()) {
-      g_ = g;
-      exponent_ = static_cast<scalar_type>(g.q) / static_cast<scalar_type>(g.p);
-    }
-    return status;
+/// The gains of `IntegralSlidingSurface`: c, k_i.
+template <std::floating_point S>
+struct IntegralSlidingSurfaceGains {
+  /// c > 0 (the proportional coefficient).
+  S c;
+  /// k_i > 0 (the integral coefficient).
+  S ki;
+  /// c and k_i finite and > 0 (s² + c·s + k_i Hurwitz).
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(config::positive("IntegralSlidingSurface", "c", c),
+                               config::positive("IntegralSlidingSurface", "ki", ki));
   }
-  /// Stateless: the snapshot is empty.
-  [[nodiscard]] State state() const noexcept { return {}; }
-  /// Stateless: nothing to put back.
-  void set_state(const State&) noexcept {}
-
- private:
-  Gains g_{};
-  scalar_type exponent_{};
+  /// Member-by-member comparison.
+  bool operator==(const IntegralSlidingSurfaceGains&) const = default;
 };
 
 /// The integral sliding surface σ_k = ė_k + c·e_k + k_i·z_k, z_{k+1} = z_k + T·e_k (z_0 = 0):
 /// Slotine & Li's σ = (d/dt + λ)^n ∫e dt for a plant of order n = 2 (*Applied Nonlinear
 /// Control*, 1991, §7.1.1), c = 2λ and k_i = λ², with free c, k_i > 0. On σ = 0 the integral
 /// w = ∫e obeys ẅ + c·ẇ + k_i·w = 0 (Hurwitz for c, k_i > 0), so e → 0 with no steady-state
-/// error under a constant disturbance. z really integrates: it advances once per controller sample with the
-/// held period T (left rectangle rule), never with an internal step. `set_state` can start z
-/// where σ(0) = 0 (no reaching phase, Slotine & Li's remark). Flushes subnormal z.
+/// error under a constant disturbance. z really integrates: it advances once per controller
+/// sample with the held period T (left rectangle rule), never with an internal step.
+/// `set_state` can start z where σ(0) = 0 (no reaching phase, Slotine & Li's remark). Flushes
+/// subnormal z. Models ErrorSurface.
 template <Signal V>
-class IntegralSlidingSurface {
+class IntegralSlidingSurface
+    : public detail::IntegratingSurface<V, IntegralSlidingSurfaceGains<scalar_of<V>>> {
+  using Base = detail::IntegratingSurface<V, IntegralSlidingSurfaceGains<scalar_of<V>>>;
+
  public:
-  /// The signal: one channel per row.
-  using signal_type = V;
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
-
   /// c, k_i.
-  struct Gains {
-    /// c > 0 (the proportional coefficient).
-    scalar_type c;
-    /// k_i > 0 (the integral coefficient).
-    scalar_type ki;
-    /// c and k_i finite and > 0 (s² + c·s + k_i Hurwitz).
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(config::positive("IntegralSlidingSurface", "c", c),
-                                 config::positive("IntegralSlidingSurface", "ki", ki));
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
-  /// The integral z_k.
-  using State = detail::ErrorIntegral<V>;
+  using Gains = IntegralSlidingSurfaceGains<scalar_type>;
 
   /// Precondition: c, k_i finite and > 0 (else std::invalid_argument naming the parameter).
-  IntegralSlidingSurface(scalar_type c, scalar_type ki) : IntegralSlidingSurface(Gains{c, ki}) {}
+  IntegralSlidingSurface(scalar_type c, scalar_type ki) : Base(Gains{c, ki}) {}
   /// Precondition: `g.check()`.
-  explicit IntegralSlidingSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  explicit IntegralSlidingSurface(const Gains& g) : Base(g) {}
   /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type c, scalar_type ki) noexcept {
     return Gains{c, ki}.check();
@@ -341,32 +358,27 @@ class IntegralSlidingSurface {
 
   /// σ_k = ė_k + c·e_k + k_i·z_k (z_k from e_0 … e_{k−1}).
   [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
-    return V(edot + g_.c * e + g_.ki * z_.integral);
+    return V(edot + this->g_.c * e + this->g_.ki * this->z_.integral);
   }
-  /// z_{k+1} = z_k + T·e_k.
-  void advance(const V& e, scalar_type T) noexcept { z_.advance(e, T); }
-  /// z = 0.
-  void reset() noexcept { z_ = {}; }
-  /// z_k.
-  [[nodiscard]] const V& integral() const noexcept { return z_.integral; }
+};
 
-  /// The gains now.
-  [[nodiscard]] Gains gains() const noexcept { return g_; }
-  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
-  /// nothing. The integral is kept.
-  ConfigStatus set_gains(const Gains& g) noexcept {
-    const ConfigStatus status = g.check();
-    if (status.ok()) g_ = g;
-    return status;
+/// The gains of `PIDSurface`: k_p, k_i, k_d.
+template <std::floating_point S>
+struct PIDSurfaceGains {
+  /// k_p > 0.
+  S kp;
+  /// k_i > 0.
+  S ki;
+  /// k_d > 0.
+  S kd;
+  /// k_p, k_i, k_d finite and > 0.
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(config::positive("PIDSurface", "kp", kp),
+                               config::positive("PIDSurface", "ki", ki),
+                               config::positive("PIDSurface", "kd", kd));
   }
-  /// A snapshot of z.
-  [[nodiscard]] State state() const noexcept { return z_; }
-  /// Puts a snapshot back.
-  void set_state(const State& s) noexcept { z_ = s; }
-
- private:
-  Gains g_;
-  State z_{};
+  /// Member-by-member comparison.
+  bool operator==(const PIDSurfaceGains&) const = default;
 };
 
 /// The PID sliding surface σ_k = k_p·e_k + k_i·z_k + k_d·ė_k, z_{k+1} = z_k + T·e_k (z_0 = 0)
@@ -375,38 +387,21 @@ class IntegralSlidingSurface {
 /// Int. J. Robust Nonlinear Control 8, 1998). On σ = 0, w = ∫e obeys
 /// k_d·ẅ + k_p·ẇ + k_i·w = 0, Hurwitz for k_p, k_i, k_d > 0; k_d > 0 keeps the relative degree
 /// of σ to u at 1. The integral as in IntegralSlidingSurface (k_d = 1 there, c = k_p).
+/// Models ErrorSurface.
 template <Signal V>
-class PIDSurface {
+class PIDSurface : public detail::IntegratingSurface<V, PIDSurfaceGains<scalar_of<V>>> {
+  using Base = detail::IntegratingSurface<V, PIDSurfaceGains<scalar_of<V>>>;
+
  public:
-  /// The signal: one channel per row.
-  using signal_type = V;
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
-
   /// k_p, k_i, k_d.
-  struct Gains {
-    /// k_p > 0.
-    scalar_type kp;
-    /// k_i > 0.
-    scalar_type ki;
-    /// k_d > 0.
-    scalar_type kd;
-    /// k_p, k_i, k_d finite and > 0.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(config::positive("PIDSurface", "kp", kp),
-                                 config::positive("PIDSurface", "ki", ki),
-                                 config::positive("PIDSurface", "kd", kd));
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
-  /// The integral z_k.
-  using State = detail::ErrorIntegral<V>;
+  using Gains = PIDSurfaceGains<scalar_type>;
 
   /// Precondition: k_p, k_i, k_d finite and > 0 (else std::invalid_argument naming the parameter).
-  PIDSurface(scalar_type kp, scalar_type ki, scalar_type kd) : PIDSurface(Gains{kp, ki, kd}) {}
+  PIDSurface(scalar_type kp, scalar_type ki, scalar_type kd) : Base(Gains{kp, ki, kd}) {}
   /// Precondition: `g.check()`.
-  explicit PIDSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  explicit PIDSurface(const Gains& g) : Base(g) {}
   /// The check the constructor enforces, without throwing (for try_make).
   [[nodiscard]] static ConfigStatus check(scalar_type kp, scalar_type ki, scalar_type kd) noexcept {
     return Gains{kp, ki, kd}.check();
@@ -414,32 +409,8 @@ class PIDSurface {
 
   /// σ_k = k_p·e_k + k_i·z_k + k_d·ė_k (z_k from e_0 … e_{k−1}).
   [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
-    return V(g_.kp * e + g_.ki * z_.integral + g_.kd * edot);
+    return V(this->g_.kp * e + this->g_.ki * this->z_.integral + this->g_.kd * edot);
   }
-  /// z_{k+1} = z_k + T·e_k.
-  void advance(const V& e, scalar_type T) noexcept { z_.advance(e, T); }
-  /// z = 0.
-  void reset() noexcept { z_ = {}; }
-  /// z_k.
-  [[nodiscard]] const V& integral() const noexcept { return z_.integral; }
-
-  /// The gains now.
-  [[nodiscard]] Gains gains() const noexcept { return g_; }
-  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
-  /// nothing. The integral is kept.
-  ConfigStatus set_gains(const Gains& g) noexcept {
-    const ConfigStatus status = g.check();
-    if (status.ok()) g_ = g;
-    return status;
-  }
-  /// A snapshot of z.
-  [[nodiscard]] State state() const noexcept { return z_; }
-  /// Puts a snapshot back.
-  void set_state(const State& s) noexcept { z_ = s; }
-
- private:
-  Gains g_;
-  State z_{};
 };
 
 /// A surface of this header: σ from (e, ė), advanced with e_k and T once per sample.

@@ -66,6 +66,7 @@
 #include "hosm/core/parts.hpp"
 #include "hosm/surfaces/reference.hpp"
 #include "hosm/surfaces/linear_surface.hpp"
+#include "hosm/surfaces/sliding_surfaces.hpp"
 
 // Baselines (PID, discrete LQR) and the plant library: docs/equations.md#baselines-and-plants.
 #include "hosm/controllers/discrete_lqr.hpp"

@@ -58,6 +58,8 @@ static_assert(Complete<hosm::NonlinearManifoldFilter<double>>);
 static_assert(Complete<hosm::PaperFilterCascade<double>>);
 static_assert(Complete<hosm::LevantDifferentiator<double, 2>>);           // differentiators/
 static_assert(Complete<hosm::paper::Eq14Law<double>>);                    // paper/laws.hpp
+static_assert(Complete<hosm::SurfaceFeedback<hosm::PIDSurface<double>,
+                                            hosm::Linear<double>>>);    // sliding_surfaces.hpp
 static_assert(Complete<hosm::PID<double>>);                                // pid.hpp
 static_assert(Complete<hosm::DiscreteLQR<double, 2, 1>>);                 // discrete_lqr.hpp
 static_assert(Complete<hosm::DoubleIntegrator<double>>);                  // double_integrator.hpp

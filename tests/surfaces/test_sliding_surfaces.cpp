@@ -29,16 +29,22 @@
 
 // Counts the plain global operator new of this executable (the nothrow form calls it; Eigen's
 // fixed-size types never allocate), for the hot-path test below.
+// malloc and free stay behind calls GCC does not inline: inlined into the replaced operators,
+// -O3 warns that memory from operator new is released by free (-Wmismatched-new-delete).
 namespace {
 std::atomic<long> g_news{0};
+[[gnu::noinline]] void* counted_malloc(std::size_t n) noexcept {
+  g_news.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n == 0 ? 1 : n);
+}
+[[gnu::noinline]] void plain_free(void* p) noexcept { std::free(p); }
 }  // namespace
 void* operator new(std::size_t n) {
-  g_news.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  if (void* p = counted_malloc(n)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { plain_free(p); }
+void operator delete(void* p, std::size_t) noexcept { plain_free(p); }
 
 using Catch::Matchers::ContainsSubstring;
 using hosm::FastTerminalSurface;
@@ -89,9 +95,12 @@ TEMPLATE_TEST_CASE("terminal surfaces: sigma at chosen points", "[surfaces]", fl
   const FastTerminalSurface<S> ftsm(S(3), S(2), 1, 3);
   CHECK(near(ftsm.sigma(S(-8), S(1)), S(1) - S(24) - S(4), S(28)));
   CHECK(near(ftsm.sigma(S(0.125), S(0)), S(0.375) + S(1), S(2)));
-  // Near e = 0 the fractional term dominates, far from it the linear one.
-  CHECK(S(2) * std::cbrt(S(1e-6)) > S(100) * (S(3) * S(1e-6)));
-  CHECK(S(3) * S(1e3) > S(10) * (S(2) * std::cbrt(S(1e3))));
+  // Near e = 0 the fractional term dominates (σ(1e-6, 0) = 3e-6 + 2·0.01), far from it the
+  // linear one (σ(1e3, 0) = 3000 + 2·10).
+  CHECK(near(ftsm.sigma(S(1e-6), S(0)), S(3e-6) + S(0.02), S(0.02), S(16)));
+  CHECK(ftsm.sigma(S(1e-6), S(0)) > S(100) * S(3e-6));
+  CHECK(near(ftsm.sigma(S(1e3), S(0)), S(3020), S(3020), S(16)));
+  CHECK(ftsm.sigma(S(1e3), S(0)) < S(1.01) * S(3000));
 }
 
 TEST_CASE("terminal surfaces: bad gains are rejected naming the parameter and its value",

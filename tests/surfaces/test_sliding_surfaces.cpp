@@ -146,6 +146,18 @@ TEST_CASE("terminal surfaces: bad gains are rejected naming the parameter and it
   CHECK(std::string(PIDSurface<double>::check(1.0, std::numeric_limits<double>::infinity(), 1.0)
                         .parameter) == "ki");
 
+  // The non-throwing path: try_make runs the same checks.
+  const auto even_q = hosm::try_make<TerminalSurface<double>>(1.0, 2, 3);
+  REQUIRE_FALSE(even_q.ok());
+  CHECK(std::string(even_q.error().parameter) == "q");
+  CHECK(hosm::try_make<PIDSurface<float>>(1.0f, 2.0f, 3.0f).ok());
+  CHECK(std::string(hosm::try_make<IntegralSlidingSurface<double>>(1.0, -1.0).error().parameter) ==
+        "ki");
+  CHECK(std::string(
+            hosm::try_make<NonsingularTerminalSurface<double>>(1.0, 11, 5).error().parameter) ==
+        "p");
+  CHECK(hosm::try_make<FastTerminalSurface<double>>(1.0, 1.0, 1, 3).ok());
+
   // set_gains(bad) changes nothing.
   TerminalSurface<double> tsm(2.0, 1, 3);
   CHECK_FALSE(tsm.set_gains({2.0, 1, 2}).ok());

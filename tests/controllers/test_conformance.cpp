@@ -46,7 +46,7 @@ struct LinearCase {
   static typename type::Gains other_gains() { return {S(4)}; }
   static typename type::Gains bad_gains() { return {S(-1)}; }
   static constexpr const char* bad_parameter = "k";
-  static type make(const typename type::Gains& g) { return type(g.k); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -57,7 +57,7 @@ struct ContinuousFirstOrderCase {
   static typename type::Gains other_gains() { return {S(3)}; }
   static typename type::Gains bad_gains() { return {S(0)}; }
   static constexpr const char* bad_parameter = "rho";
-  static type make(const typename type::Gains& g) { return type(g.rho); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -68,7 +68,7 @@ struct BoundaryLayerCase {
   static typename type::Gains other_gains() { return {S(3), S(0.05)}; }
   static typename type::Gains bad_gains() { return {S(2), std::numeric_limits<S>::quiet_NaN()}; }
   static constexpr const char* bad_parameter = "epsilon";
-  static type make(const typename type::Gains& g) { return type(g.rho, g.epsilon); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 /// The known disturbance of IdealFiniteTime, channel by channel: f = 0.1·σ + 0.3·sin t.
@@ -87,7 +87,7 @@ struct IdealFiniteTimeCase {
   static typename type::Gains other_gains() { return {S(5)}; }
   static typename type::Gains bad_gains() { return {-std::numeric_limits<S>::infinity()}; }
   static constexpr const char* bad_parameter = "rho";
-  static type make(const typename type::Gains& g) { return type(g.rho, KnownDisturbance{}); }
+  static type make(const typename type::Gains& g) { return type(g, KnownDisturbance{}); }
 };
 
 template <class V>
@@ -98,7 +98,7 @@ struct FirstOrderSMCCase {
   static typename type::Gains other_gains() { return {S(2.5)}; }
   static typename type::Gains bad_gains() { return {S(-2)}; }
   static constexpr const char* bad_parameter = "rho";
-  static type make(const typename type::Gains& g) { return type(g.rho); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 /// FirstOrderSMC with the one-step disturbance estimate: the variant with a state.
@@ -110,7 +110,7 @@ struct ImplicitFirstOrderSMCCase {
   static typename type::Gains other_gains() { return {S(0.5)}; }
   static typename type::Gains bad_gains() { return {std::numeric_limits<S>::quiet_NaN()}; }
   static constexpr const char* bad_parameter = "rho";
-  static type make(const typename type::Gains& g) { return type(g.rho); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -121,7 +121,7 @@ struct SmoothPICase {
   static typename type::Gains other_gains() { return {S(0.8), S(3)}; }
   static typename type::Gains bad_gains() { return {S(0.5), S(-1)}; }
   static constexpr const char* bad_parameter = "alpha0";
-  static type make(const typename type::Gains& g) { return type(g.alpha1, g.alpha0); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -132,7 +132,7 @@ struct SuperTwistingCase {
   static typename type::Gains other_gains() { return {S(2), S(1)}; }
   static typename type::Gains bad_gains() { return {S(0), S(1.4)}; }
   static constexpr const char* bad_parameter = "rho1";
-  static type make(const typename type::Gains& g) { return type(g.rho1, g.rho0); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -143,7 +143,7 @@ struct GeneralizedSuperTwistingCase {
   static typename type::Gains other_gains() { return {S(2), S(1.5), S(1), S(0.2)}; }
   static typename type::Gains bad_gains() { return {S(1.5), S(2), S(1), S(-0.5)}; }
   static constexpr const char* bad_parameter = "mu2";
-  static type make(const typename type::Gains& g) { return type(g.k1, g.k2, g.mu1, g.mu2); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -154,7 +154,7 @@ struct ImplicitSuperTwistingCase {
   static typename type::Gains other_gains() { return {S(1.5), S(3)}; }
   static typename type::Gains bad_gains() { return {S(1.05), S(0)}; }
   static constexpr const char* bad_parameter = "rho0";
-  static type make(const typename type::Gains& g) { return type(g.rho1, g.rho0); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 template <class V>
@@ -188,7 +188,7 @@ struct TwistingCase {
   static typename type::Gains bad_gains() { return {S(1), S(2)}; }  // r1 ≤ r2
   static constexpr const char* bad_parameter = "r1";
   static type make(const typename type::Gains& g) {
-    return type(g.r1, g.r2, Differentiator1<V>(S(20)));
+    return type(g, Differentiator1<V>(S(20)));
   }
 };
 
@@ -269,7 +269,7 @@ struct SuperTwistingObserverCase {
   static typename type::Gains bad_gains() { return {S(-3), S(4)}; }
   static constexpr const char* bad_parameter = "rho1";
   static type make(const typename type::Gains& g) {
-    type o(g.rho1, g.rho0);
+    type o(g);
     o.set_convergence_rule({S(0.05), 5});  // the monitor's counters are part of the state
     return o;
   }
@@ -284,7 +284,7 @@ struct SuperTwistingFilterCase {
   static typename type::Gains bad_gains() { return {S(1.5), S(0)}; }
   static constexpr const char* bad_parameter = "lambda0";
   static type make(const typename type::Gains& g) {
-    type f(g.lambda1, g.lambda0);
+    type f(g);
     f.set_convergence_rule({S(0.05), 5});
     return f;
   }
@@ -299,7 +299,7 @@ struct NonlinearManifoldFilterCase {
   static typename type::Gains bad_gains() { return {S(-0.2), S(10), S(5)}; }
   static constexpr const char* bad_parameter = "manifold_gain";
   static type make(const typename type::Gains& g) {
-    type f(g.manifold_gain, g.k1, g.k2);
+    type f(g);
     f.set_convergence_rule({S(0.05), 5});
     return f;
   }
@@ -342,7 +342,7 @@ struct LevantDifferentiatorCase {
   }
   static constexpr const char* bad_parameter = "lambda";
   static type make(const typename type::Gains& g) {
-    type d(g.lipschitz, g.lambdas);
+    type d(g);
     d.set_convergence_rule({S(0.01), 5});
     return d;
   }
@@ -459,7 +459,7 @@ struct PIDCase {
   static typename type::Gains bad_gains() { return {S(4), S(-2), S(0.3), S(10)}; }
   static constexpr const char* bad_parameter = "ki";
   static type make(const typename type::Gains& g) {
-    return type(g.kp, g.ki, g.kd, g.derivative_filter_n);
+    return type(g);
   }
 };
 
@@ -473,7 +473,7 @@ struct PIDBackCalculationCase {
   static typename type::Gains bad_gains() { return {S(4), S(2), S(0.3), S(0)}; }
   static constexpr const char* bad_parameter = "derivative_filter_n";
   static type make(const typename type::Gains& g) {
-    return type(g.kp, g.ki, g.kd, g.derivative_filter_n, BackCalculation<S>{S(0.05)});
+    return type(g, BackCalculation<S>{S(0.05)});
   }
 };
 

@@ -85,6 +85,22 @@ TEMPLATE_TEST_CASE("SuperTwisting: output and integral equal the closed form alo
   REQUIRE(law.output(Sample<S>{0, S(0), S(0), T}) == S(0));
 }
 
+TEST_CASE("SuperTwisting: the Gains constructor (README Design) is the positional one",
+          "[controllers][super_twisting]") {
+  SuperTwisting<double> from_gains({.rho1 = 1.5, .rho0 = 1.1});
+  SuperTwisting<double> positional(1.5, 1.1);
+  CHECK(from_gains.gains() == positional.gains());
+  for (int k = 0; k < 5; ++k) {
+    const Sample<double> s{k, 0.01 * k, 0.3 - 0.2 * k, 0.01};
+    CHECK(from_gains.output(s) == positional.output(s));
+    from_gains.advance(s, 0.0);
+    positional.advance(s, 0.0);
+  }
+  CHECK(from_gains.state() == positional.state());
+  CHECK_THROWS_WITH((SuperTwisting<double>({.rho1 = 1.5, .rho0 = -1.0})),
+                    Catch::Matchers::ContainsSubstring("rho0"));
+}
+
 TEST_CASE("SuperTwisting: the integral uses the sample's own period",
           "[controllers][super_twisting]") {
   SuperTwisting<double> law(1.0, 2.0);

@@ -76,6 +76,8 @@ class BoundaryLayer {
   /// Stateless: the state is empty.
   using State = NoState;
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit BoundaryLayer(const Gains& g) : BoundaryLayer(g.rho, g.epsilon) {}
   /// Preconditions ρ, ε > 0 (else std::invalid_argument).
   BoundaryLayer(scalar_type rho, scalar_type epsilon) : rho_(rho), epsilon_(epsilon) {
     enforce(check(rho, epsilon));

@@ -37,6 +37,8 @@ class ContinuousFirstOrder {
   /// Stateless: the state is empty.
   using State = NoState;
 
+  /// From the Gains aggregate; the same precondition.
+  explicit ContinuousFirstOrder(const Gains& g) : ContinuousFirstOrder(g.rho) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument).
   explicit ContinuousFirstOrder(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
   /// The check the constructor enforces, without throwing (for try_make).

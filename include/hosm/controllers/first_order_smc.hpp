@@ -62,6 +62,8 @@ class FirstOrderSMC {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same precondition.
+  explicit FirstOrderSMC(const Gains& g) : FirstOrderSMC(g.rho) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument).
   explicit FirstOrderSMC(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
   /// The check the constructor enforces, without throwing (for try_make).

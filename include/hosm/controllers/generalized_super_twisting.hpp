@@ -82,6 +82,9 @@ class GeneralizedSuperTwisting
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit GeneralizedSuperTwisting(const typename Law::Gains& g, Clamp clamp = Clamp{})
+      : Law(g, clamp) {}
   /// Preconditions k1, k2, μ1 > 0, μ2 ≥ 0 (else std::invalid_argument); `clamp` limits I.
   GeneralizedSuperTwisting(scalar_type k1, scalar_type k2, scalar_type mu1, scalar_type mu2,
                            Clamp clamp = Clamp{})

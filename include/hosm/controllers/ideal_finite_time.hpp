@@ -40,6 +40,9 @@ class IdealFiniteTime {
   /// Stateless: the state is empty.
   using State = NoState;
 
+  /// From the Gains aggregate and f; the same preconditions.
+  IdealFiniteTime(const Gains& g, KnownDisturbance f)
+      : IdealFiniteTime(g.rho, std::move(f)) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument); `f` the known disturbance.
   IdealFiniteTime(scalar_type rho, KnownDisturbance f) : rho_(rho), f_(std::move(f)) {
     enforce(check(rho, f_));

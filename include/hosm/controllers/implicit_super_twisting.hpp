@@ -93,6 +93,9 @@ class ImplicitSuperTwisting {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit ImplicitSuperTwisting(const Gains& g, Clamp clamp = Clamp{})
+      : ImplicitSuperTwisting(g.rho1, g.rho0, clamp) {}
   /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
   ImplicitSuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {

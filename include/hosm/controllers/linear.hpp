@@ -36,6 +36,8 @@ class Linear {
   /// Stateless: the state is empty.
   using State = NoState;
 
+  /// From the Gains aggregate; the same precondition.
+  explicit Linear(const Gains& g) : Linear(g.k) {}
   /// Precondition: k finite and > 0 (else std::invalid_argument).
   explicit Linear(scalar_type k) : k_(k) { enforce(check(k)); }
   /// The check the constructor enforces, without throwing (for try_make).

@@ -110,6 +110,9 @@ class PID {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit PID(const Gains& g, AntiWindup anti_windup = AntiWindup{})
+      : PID(g.kp, g.ki, g.kd, g.derivative_filter_n, anti_windup) {}
   /// Preconditions as in `check` (else std::invalid_argument naming the parameter).
   PID(scalar_type kp, scalar_type ki, scalar_type kd, scalar_type derivative_filter_n,
       AntiWindup anti_windup = AntiWindup{})

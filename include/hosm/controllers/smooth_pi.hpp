@@ -65,6 +65,8 @@ class SmoothPI : public IntegralLaw<V, SmoothPIShape<scalar_of<V>>, Clamp> {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit SmoothPI(const typename Law::Gains& g, Clamp clamp = Clamp{}) : Law(g, clamp) {}
   /// Preconditions α1, α0 > 0 (else std::invalid_argument); `clamp` limits I.
   SmoothPI(scalar_type alpha1, scalar_type alpha0, Clamp clamp = Clamp{})
       : Law({alpha1, alpha0}, clamp) {}

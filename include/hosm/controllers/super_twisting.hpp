@@ -65,6 +65,8 @@ class SuperTwisting : public IntegralLaw<V, SuperTwistingShape<scalar_of<V>>, Cl
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit SuperTwisting(const typename Law::Gains& g, Clamp clamp = Clamp{}) : Law(g, clamp) {}
   /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
   SuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
       : Law({rho1, rho0}, clamp) {}

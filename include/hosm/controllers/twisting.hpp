@@ -71,6 +71,9 @@ class Twisting {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate and the differentiator; the same preconditions.
+  Twisting(const Gains& g, Diff differentiator)
+      : Twisting(g.r1, g.r2, std::move(differentiator)) {}
   /// Gains r1 > r2 > 0 (else std::invalid_argument) and the differentiator of σ.
   Twisting(scalar_type r1, scalar_type r2, Diff differentiator)
       : r1_(r1), r2_(r2), diff_(std::move(differentiator)) {

@@ -167,6 +167,9 @@ class LevantDifferentiator {
   explicit LevantDifferentiator(scalar_type lipschitz)
       : LevantDifferentiator(lipschitz, standard_lambdas()) {}
 
+  /// From the Gains aggregate (L and λ_0 … λ_N); the same preconditions.
+  explicit LevantDifferentiator(const Gains& g)
+      : LevantDifferentiator(g.lipschitz, g.lambdas) {}
   /// Custom gains λ_0 … λ_N (λ_0 multiplies L·sign, λ_N the highest power of |z_0 − f|).
   LevantDifferentiator(scalar_type lipschitz, const lambda_array& lambdas)
       : lipschitz_(lipschitz), lambdas_(lambdas) {

@@ -65,6 +65,9 @@ class NonlinearManifoldFilter {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit NonlinearManifoldFilter(const Gains& g, Clamp clamp = Clamp{})
+      : NonlinearManifoldFilter(g.manifold_gain, g.k1, g.k2, clamp) {}
   /// c, k1, k2 > 0 (else std::invalid_argument), required (design::filter); eq. 16's 0.2, 10
   /// and 5 are in paper::paper_filter_cascade. `clamp` limits z2 and q.
   NonlinearManifoldFilter(scalar_type manifold_gain, scalar_type k1, scalar_type k2,

@@ -51,6 +51,9 @@ class SuperTwistingFilter {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit SuperTwistingFilter(const Gains& g, Clamp clamp = Clamp{})
+      : SuperTwistingFilter(g.lambda1, g.lambda0, clamp) {}
   /// λ1, λ0 > 0 (else std::invalid_argument), required: λ0 must exceed the plant's
   /// sup|d²f̂/dt²| (design::filter); eq. 16's 1.5 and 2 are in paper::paper_filter_cascade.
   /// `clamp` limits w.

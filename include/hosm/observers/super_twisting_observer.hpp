@@ -61,6 +61,9 @@ class SuperTwistingObserver {
     bool operator==(const State&) const = default;
   };
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit SuperTwistingObserver(const Gains& g, Clamp clamp = Clamp{})
+      : SuperTwistingObserver(g.rho1, g.rho0, clamp) {}
   /// Gains ρ1, ρ0 > 0 (else std::invalid_argument), required: they depend on the plant (ρ0 above
   /// sup|df/dt|, design::observer); eq. 15's 3 and 4 are paper::paper_observer. `clamp` limits w.
   SuperTwistingObserver(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})

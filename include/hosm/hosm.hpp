@@ -40,6 +40,7 @@
 #include "hosm/controllers/super_twisting.hpp"
 
 #include "hosm/observers/super_twisting_observer.hpp"
+#include "hosm/observers/linear_observer.hpp"
 
 #include "hosm/filters/filter_cascade.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"

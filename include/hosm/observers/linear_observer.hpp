@@ -1,0 +1,403 @@
+#pragma once
+/// @file
+/// Linear disturbance estimators that swap with the super-twisting observer of eq. (12) in
+/// DisturbanceCompensation (eq. 11): a first-order Q-filter disturbance observer, the linear
+/// extended-state observer with Gao's bandwidth parametrisation, and the high-gain observer.
+/// All three are one linear time-invariant observer (`LinearObserver`), discretized exactly
+/// for inputs held over the sample (ZOH), with three parametrizations.
+/// Equations: `docs/equations.md#linear-disturbance-observer`,
+/// `docs/equations.md#extended-state-observer`, `docs/equations.md#high-gain-observer`.
+
+#include "hosm/core/config_error.hpp"
+#include "hosm/core/math.hpp"
+#include "hosm/core/signal.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+
+namespace hosm {
+
+namespace detail {
+
+/// A linear observer with M states per channel, in continuous time:
+///   dx̂/dt = a·x̂ + b·[σ; u],   f̂ = c·x̂ + d·σ.
+template <int M>
+struct LinearObserverModel {
+  Eigen::Matrix<double, M, M> a;
+  Eigen::Matrix<double, M, 2> b;
+  Eigen::Matrix<double, 1, M> c;
+  double d;
+};
+
+/// The exact ZOH transition of `m` over T (Van Loan 1978):
+///   exp([[a, b], [0, 0]]·T) = [[Φ, Γ], [0, I]],  x̂_{k+1} = Φ·x̂_k + Γ·[σ_k; u_k],
+/// by scaling and squaring a 20-term Taylor series (the scaled matrix has 1-norm ≤ ½, so the
+/// truncation is below 2⁻²⁰/20! relative: double precision).
+template <int M>
+[[nodiscard]] Eigen::Matrix<double, M + 2, M + 2> zoh_transition(const LinearObserverModel<M>& m,
+                                                                 double T) noexcept {
+  using Aug = Eigen::Matrix<double, M + 2, M + 2>;
+  Aug x = Aug::Zero();
+  x.template topLeftCorner<M, M>() = m.a * T;
+  x.template topRightCorner<M, 2>() = m.b * T;
+  const double norm = x.cwiseAbs().colwise().sum().maxCoeff();
+  int squarings = 0;
+  if (norm > 0.5) (void)std::frexp(norm / 0.5, &squarings);
+  x /= std::ldexp(1.0, squarings);
+  Aug term = Aug::Identity();
+  Aug sum = Aug::Identity();
+  for (int k = 1; k <= 20; ++k) {
+    term = (term * x) / double(k);
+    sum += term;
+  }
+  for (int s = 0; s < squarings; ++s) sum = (sum * sum).eval();
+  return sum;
+}
+
+/// The chain observer of ESO and HGO for y^(n) = f + u (n = N), M = N + 1 states
+/// (ŷ, …, ŷ^(n−1), f̂), injection gains l_1…l_M on y − ŷ:
+///   dx̂_i/dt = x̂_{i+1} + l_i·(y − x̂_1) (+ u for i = N),  dx̂_M/dt = l_M·(y − x̂_1),  f̂ = x̂_M.
+template <int N>
+[[nodiscard]] LinearObserverModel<N + 1> chain_observer_model(
+    const std::array<double, N + 1>& l) noexcept {
+  constexpr int M = N + 1;
+  LinearObserverModel<M> m{Eigen::Matrix<double, M, M>::Zero(), Eigen::Matrix<double, M, 2>::Zero(),
+                           Eigen::Matrix<double, 1, M>::Zero(), 0.0};
+  for (int i = 0; i < M; ++i) {
+    if (i + 1 < M) m.a(i, i + 1) = 1.0;
+    m.a(i, 0) -= l[static_cast<std::size_t>(i)];
+    m.b(i, 0) = l[static_cast<std::size_t>(i)];
+  }
+  m.b(N - 1, 1) = 1.0;
+  m.c(0, N) = 1.0;
+  return m;
+}
+
+/// True when s^M + α_1·s^(M−1) + … + α_M has every root in the open left half-plane
+/// (Routh–Hurwitz: the first column of the Routh array is positive).
+template <std::size_t M>
+[[nodiscard]] bool monic_hurwitz(const std::array<double, M>& alpha) noexcept {
+  constexpr std::size_t W = M / 2 + 1;
+  std::array<double, W> r0{};
+  std::array<double, W> r1{};
+  for (std::size_t j = 0; j < W; ++j) {
+    const std::size_t even = 2 * j;
+    const std::size_t odd = 2 * j + 1;
+    r0[j] = even == 0 ? 1.0 : (even <= M ? alpha[even - 1] : 0.0);
+    r1[j] = odd <= M ? alpha[odd - 1] : 0.0;
+  }
+  for (std::size_t k = 0; k < M; ++k) {
+    if (!(r1[0] > 0.0 && std::isfinite(r1[0]))) return false;
+    std::array<double, W> r2{};
+    for (std::size_t j = 0; j + 1 < W; ++j) r2[j] = r0[j + 1] - r0[0] * r1[j + 1] / r1[0];
+    r0 = r1;
+    r1 = r2;
+  }
+  return true;
+}
+
+/// Binomial coefficient C(n, k) as a double (exact for the small n used here).
+[[nodiscard]] constexpr double binomial(int n, int k) noexcept {
+  double c = 1.0;
+  for (int j = 1; j <= k; ++j) c = c * double(n - k + j) / double(j);
+  return c;
+}
+
+}  // namespace detail
+
+/// The parametrization of `LinearDisturbanceObserver`: the first-order Q-filter DOB
+/// (Ohishi 1987; Chen, Yang, Guo & Li, IEEE TIE 63(2) 2016) for dσ/dt = f + u,
+///   f̂ = ω/(s + ω)·(sσ − u),
+/// realized without differentiating σ through z = f̂ − ω·σ:
+///   dz/dt = −ω·z − ω²·σ − ω·u,   f̂ = z + ω·σ.
+template <std::floating_point S>
+struct QFilterDisturbanceObserver {
+  /// The component's name in configuration errors.
+  static constexpr const char* name = "LinearDisturbanceObserver";
+  /// One state, z.
+  static constexpr int states = 1;
+  /// f̂ reads σ_k directly (f̂ = z + ω·σ).
+  static constexpr bool feedthrough = true;
+  /// The Q-filter's bandwidth ω.
+  struct Gains {
+    /// ω > 0 [rad/s], the bandwidth of the Q-filter ω/(s + ω).
+    S bandwidth;
+    /// ω finite and > 0.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::positive(name, "bandwidth", bandwidth);
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// a = −ω, b = [−ω², −ω], c = 1, d = ω.
+  [[nodiscard]] static detail::LinearObserverModel<1> model(const Gains& g) noexcept {
+    const auto w = static_cast<double>(g.bandwidth);
+    detail::LinearObserverModel<1> m{};
+    m.a(0, 0) = -w;
+    m.b(0, 0) = -w * w;
+    m.b(0, 1) = -w;
+    m.c(0, 0) = 1.0;
+    m.d = w;
+    return m;
+  }
+};
+
+/// The parametrization of `ExtendedStateObserver`: the linear ESO (Han, IEEE TIE 56(3) 2009)
+/// of order N for y^(N) = f + u, with Gao's bandwidth parametrisation (Gao, ACC 2003): every
+/// pole at −ω_o, l_i = C(N + 1, i)·ω_o^i, the coefficients of (s + ω_o)^(N+1). N = 1 is the
+/// plant of DisturbanceCompensation: l = (2ω_o, ω_o²).
+template <std::floating_point S, int N>
+struct BandwidthExtendedStateObserver {
+  static_assert(N >= 1, "the plant order N is at least 1");
+  /// The component's name in configuration errors.
+  static constexpr const char* name = "ExtendedStateObserver";
+  /// N + 1 states: ŷ, …, ŷ^(N−1), f̂.
+  static constexpr int states = N + 1;
+  /// f̂ is a state (no feedthrough of σ).
+  static constexpr bool feedthrough = false;
+  /// The observer bandwidth ω_o.
+  struct Gains {
+    /// ω_o > 0 [rad/s]: every pole of the estimation error at −ω_o.
+    S bandwidth;
+    /// ω_o finite and > 0.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      return config::positive(name, "bandwidth", bandwidth);
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// The chain observer with l_i = C(N + 1, i)·ω_o^i.
+  [[nodiscard]] static detail::LinearObserverModel<N + 1> model(const Gains& g) noexcept {
+    std::array<double, N + 1> l{};
+    double power = 1.0;
+    for (int i = 1; i <= N + 1; ++i) {
+      power *= static_cast<double>(g.bandwidth);
+      l[static_cast<std::size_t>(i - 1)] = detail::binomial(N + 1, i) * power;
+    }
+    return detail::chain_observer_model<N>(l);
+  }
+};
+
+/// The parametrization of `HighGainObserver`: Khalil's high-gain observer (Khalil, Nonlinear
+/// Systems, 3rd ed., Sec. 14.5; Khalil & Praly, IJRNC 24(6) 2014) extended by the state f, for
+/// y^(N) = f + u: l_i = α_i/ε^i, s^(N+1) + α_1·s^N + … + α_(N+1) Hurwitz, ε > 0 small.
+/// It is the ESO's chain observer with other gains: α_i = C(N + 1, i), ε = 1/ω_o gives
+/// `ExtendedStateObserver` with bandwidth ω_o.
+template <std::floating_point S, int N>
+struct HighGainParametrization {
+  static_assert(N >= 1, "the plant order N is at least 1");
+  /// The component's name in configuration errors.
+  static constexpr const char* name = "HighGainObserver";
+  /// N + 1 states: ŷ, …, ŷ^(N−1), f̂.
+  static constexpr int states = N + 1;
+  /// f̂ is a state (no feedthrough of σ).
+  static constexpr bool feedthrough = false;
+  /// (α_1, …, α_(N+1)) and ε.
+  struct Gains {
+    /// α_1 … α_(N+1): s^(N+1) + α_1·s^N + … + α_(N+1) must be Hurwitz.
+    std::array<S, N + 1> alpha;
+    /// ε > 0, the high-gain parameter (error poles scale as 1/ε).
+    S epsilon;
+    /// Every α finite and > 0, the polynomial Hurwitz (Routh), ε finite and > 0.
+    [[nodiscard]] ConfigStatus check() const noexcept {
+      std::array<double, N + 1> a{};
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const ConfigStatus s = config::positive(name, "alpha", alpha[i]);
+        if (!s.ok()) return s;
+        a[i] = static_cast<double>(alpha[i]);
+      }
+      return config::first_error(
+          config::require(detail::monic_hurwitz(a), name, "alpha", a[N],
+                          "the coefficients of a Hurwitz polynomial s^(N+1) + alpha_1 s^N + ... "
+                          "(value: the last alpha)"),
+          config::positive(name, "epsilon", epsilon));
+    }
+    /// Member-by-member comparison.
+    bool operator==(const Gains&) const = default;
+  };
+  /// The chain observer with l_i = α_i/ε^i.
+  [[nodiscard]] static detail::LinearObserverModel<N + 1> model(const Gains& g) noexcept {
+    std::array<double, N + 1> l{};
+    double power = 1.0;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      power /= static_cast<double>(g.epsilon);
+      l[i] = static_cast<double>(g.alpha[i]) * power;
+    }
+    return detail::chain_observer_model<N>(l);
+  }
+};
+
+/// A linear disturbance observer for dσ/dt = f + u (eq. 1), with the observer protocol of
+/// SuperTwistingObserver (eq. 12), so that it replaces that observer in DisturbanceCompensation
+/// (eq. 11). `P` gives the continuous model dx̂/dt = a·x̂ + b·[σ; u], f̂ = c·x̂ + d·σ.
+///
+/// Discretization: exact ZOH for σ and u held over the sample,
+///   x̂_{k+1} = Φ·x̂_k + Γ·[σ_k; u_k],  f̂_k = c·x̂_k + d·σ_k,
+/// [[Φ, Γ], [0, I]] = exp([[a, b], [0, 0]]·T), computed in double when the gains or T change
+/// (at the first advance with a new T, then cached: with the fixed period of a sampled
+/// controller every update costs the same) and rounded to the scalar type. The error dynamics
+/// are stable for every T (the poles of Φ are e^{λT}, |e^{λT}| < 1), unlike explicit Euler.
+///
+/// Observer protocol: `estimate(σ_k)` computes and caches f̂_k from the prior state;
+/// `advance(σ_k, u_applied, T)` moves to sample k+1. Non-finite σ: like SuperTwistingObserver,
+/// the observer does not filter it; the fault policy of SampledController holds such a sample
+/// and does not advance the law (tests/observers/test_linear_observer.cpp checks the state
+/// stays finite). States are flushed of subnormals after each advance.
+template <Signal V, class P>
+class LinearObserver {
+ public:
+  /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+  /// The parametrization.
+  using parametrization = P;
+  /// The gains of the parametrization.
+  using Gains = typename P::Gains;
+  /// States per channel.
+  static constexpr int states = P::states;
+
+  /// The state: x̂ (one signal per state, each holding that state of every channel) and the
+  /// cached f̂ of the last estimate.
+  struct State {
+    /// x̂_1 … x̂_M.
+    std::array<V, states> x;
+    /// f̂ of the last estimate.
+    V estimate;
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Gains checked by `Gains::check()` (else std::invalid_argument naming the parameter).
+  explicit LinearObserver(const Gains& g) : gains_(g) {
+    enforce(check(g));
+    load(g);
+  }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(const Gains& g) noexcept { return g.check(); }
+
+  /// f̂_k = c·x̂_k (+ d·σ_k for the Q-filter DOB); cached for `estimate()`.
+  [[nodiscard]] const V& estimate(const V& sigma) noexcept {
+    V f = zero_signal<V>();
+    for (int j = 0; j < states; ++j) f = V(f + c_[idx(j)] * x_[idx(j)]);
+    if constexpr (P::feedthrough) f = V(f + d_ * sigma);
+    (void)sigma;
+    f_hat_ = f;
+    return f_hat_;
+  }
+
+  /// x̂_{k+1} = Φ·x̂_k + Γ·[σ_k; u_k] with the control applied at sample k.
+  void advance(const V& sigma, const V& u_applied, scalar_type T) noexcept {
+    if (!(T == period_)) discretize(T);
+    std::array<V, states> next;
+    for (int i = 0; i < states; ++i) {
+      V r = V(gamma_[idx(i)][0] * sigma + gamma_[idx(i)][1] * u_applied);
+      for (int j = 0; j < states; ++j) r = V(r + phi_[idx(i)][idx(j)] * x_[idx(j)]);
+      next[idx(i)] = flush_subnormal(r);
+    }
+    x_ = next;
+  }
+
+  /// x̂ = 0 and the cached f̂ = 0.
+  void reset() noexcept {
+    x_.fill(zero_signal<V>());
+    f_hat_ = zero_signal<V>();
+  }
+
+  /// f̂ of the last `estimate`.
+  [[nodiscard]] const V& estimate() const noexcept { return f_hat_; }
+  /// x̂_{i+1} (i = 0 … states − 1): for ESO and HGO x̂_1 = σ̂ and the last is f̂ before the
+  /// next estimate; for the DOB the one state is z = f̂ − ω·σ.
+  [[nodiscard]] const V& observer_state(int i) const noexcept { return x_[idx(i)]; }
+
+  /// Plain telemetry: f̂ of the last estimate and x̂.
+  struct Telemetry {
+    V estimate;                   ///< f̂
+    std::array<V, states> state;  ///< x̂
+  };
+  /// The telemetry of the last estimate.
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, x_}; }
+
+  /// The gains now.
+  [[nodiscard]] const Gains& gains() const noexcept { return gains_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
+  /// nothing. x̂ is kept.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) {
+      gains_ = g;
+      load(g);
+    }
+    return status;
+  }
+  /// A snapshot of the state.
+  [[nodiscard]] State state() const noexcept { return {x_, f_hat_}; }
+  /// Puts a snapshot back: the run continues bit for bit as from where it was taken.
+  void set_state(const State& s) noexcept {
+    x_ = s.x;
+    f_hat_ = s.estimate;
+  }
+
+ private:
+  static constexpr std::size_t idx(int i) noexcept { return static_cast<std::size_t>(i); }
+
+  void load(const Gains& g) noexcept {
+    model_ = P::model(g);
+    for (int j = 0; j < states; ++j) c_[idx(j)] = static_cast<scalar_type>(model_.c(0, j));
+    d_ = static_cast<scalar_type>(model_.d);
+    period_ = scalar_type(0);  // Φ, Γ recomputed at the next advance
+  }
+  void discretize(scalar_type T) noexcept {
+    const auto e = detail::zoh_transition(model_, static_cast<double>(T));
+    for (int i = 0; i < states; ++i) {
+      for (int j = 0; j < states; ++j) phi_[idx(i)][idx(j)] = static_cast<scalar_type>(e(i, j));
+      gamma_[idx(i)][0] = static_cast<scalar_type>(e(i, states));
+      gamma_[idx(i)][1] = static_cast<scalar_type>(e(i, states + 1));
+    }
+    period_ = T;
+  }
+
+  Gains gains_;
+  detail::LinearObserverModel<states> model_{};
+  std::array<scalar_type, states> c_{};
+  scalar_type d_{};
+  scalar_type period_{};
+  std::array<std::array<scalar_type, states>, states> phi_{};
+  std::array<std::array<scalar_type, 2>, states> gamma_{};
+  std::array<V, states> x_ = zeros();
+  V f_hat_ = zero_signal<V>();
+
+  static std::array<V, states> zeros() noexcept {
+    std::array<V, states> z;
+    z.fill(zero_signal<V>());
+    return z;
+  }
+};
+
+/// First-order Q-filter disturbance observer (Ohishi 1987; Chen et al., IEEE TIE 2016) for
+/// dσ/dt = f + u: f̂ = ω/(s + ω)·(sσ − u), as dz/dt = −ω·z − ω²·σ − ω·u, f̂ = z + ω·σ; exact ZOH
+/// at the controller's period. Gain: the bandwidth ω.
+/// Equations: `docs/equations.md#linear-disturbance-observer`.
+template <Signal V>
+using LinearDisturbanceObserver = LinearObserver<V, QFilterDisturbanceObserver<scalar_of<V>>>;
+
+/// Linear extended-state observer (Han 2009) of order N for y^(N) = f + u, gains from
+/// (s + ω_o)^(N+1) (Gao 2003); N = 1 (the default) observes σ, f̂ in dσ/dt = f + u:
+///   dσ̂/dt = f̂ + u + 2ω_o·(σ − σ̂),  df̂/dt = ω_o²·(σ − σ̂).
+/// Exact ZOH at the controller's period. Gain: the bandwidth ω_o.
+/// Equations: `docs/equations.md#extended-state-observer`.
+template <Signal V, int N = 1>
+using ExtendedStateObserver = LinearObserver<V, BandwidthExtendedStateObserver<scalar_of<V>, N>>;
+
+/// High-gain observer (Khalil, Sec. 14.5; Khalil & Praly 2014) of order N extended by f:
+/// dx̂_i/dt = x̂_{i+1} + (α_i/ε^i)·(y − x̂_1) (+ u on x̂_N), f̂ = x̂_(N+1). The same observer as
+/// ExtendedStateObserver (one body, `LinearObserver`) in the (α, ε) parametrization.
+/// Equations: `docs/equations.md#high-gain-observer`.
+template <Signal V, int N = 1>
+using HighGainObserver = LinearObserver<V, HighGainParametrization<scalar_of<V>, N>>;
+
+}  // namespace hosm

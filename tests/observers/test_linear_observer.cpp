@@ -219,8 +219,8 @@ TEST_CASE("DisturbanceCompensation: the linear observers swap with the super-twi
   // The lag is a real effect of the bandwidth (not an artefact): it is above half the bound.
   REQUIRE(dob.estimate_error > 0.5 * (1.0 / 50.0));
   REQUIRE(eso.estimate_error > 0.5 * (2.0 / 50.0));
-  // The closed loop converges: σ stays in a band that the residual f − f̂_smooth sets.
-  for (const SwapRun& r : {dob, eso, hgo}) REQUIRE(r.accuracy < 1e-3);
+  // The closed loop converges: σ stays in the band the residual f − f̂_smooth sets (eq. 14: ~1.7e-6).
+  for (const SwapRun& r : {dob, eso, hgo}) REQUIRE(r.accuracy < 1e-5);  // measured ~1.3e-6
 }
 
 TEST_CASE("ExtendedStateObserver: NaN and Inf sigma through SampledController leave the state "

@@ -107,6 +107,19 @@ template <std::size_t M>
   return c;
 }
 
+/// The one gain of a bandwidth parametrization: ω > 0; `Owner::name` names the component.
+template <std::floating_point S, class Owner>
+struct BandwidthGains {
+  /// The bandwidth [rad/s].
+  S bandwidth;
+  /// ω finite and > 0.
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::positive(Owner::name, "bandwidth", bandwidth);
+  }
+  /// Member-by-member comparison.
+  bool operator==(const BandwidthGains&) const = default;
+};
+
 }  // namespace detail
 
 /// The parametrization of `LinearDisturbanceObserver`: the first-order Q-filter DOB
@@ -122,17 +135,8 @@ struct QFilterDisturbanceObserver {
   static constexpr int states = 1;
   /// f̂ reads σ_k directly (f̂ = z + ω·σ).
   static constexpr bool feedthrough = true;
-  /// The Q-filter's bandwidth ω.
-  struct Gains {
-    /// ω > 0 [rad/s], the bandwidth of the Q-filter ω/(s + ω).
-    S bandwidth;
-    /// ω finite and > 0.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::positive(name, "bandwidth", bandwidth);
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
+  /// The Q-filter's bandwidth ω > 0 [rad/s] (of ω/(s + ω)).
+  using Gains = detail::BandwidthGains<S, QFilterDisturbanceObserver>;
   /// a = −ω, b = [−ω², −ω], c = 1, d = ω.
   [[nodiscard]] static detail::LinearObserverModel<1> model(const Gains& g) noexcept {
     const auto w = static_cast<double>(g.bandwidth);
@@ -159,17 +163,8 @@ struct BandwidthExtendedStateObserver {
   static constexpr int states = N + 1;
   /// f̂ is a state (no feedthrough of σ).
   static constexpr bool feedthrough = false;
-  /// The observer bandwidth ω_o.
-  struct Gains {
-    /// ω_o > 0 [rad/s]: every pole of the estimation error at −ω_o.
-    S bandwidth;
-    /// ω_o finite and > 0.
-    [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::positive(name, "bandwidth", bandwidth);
-    }
-    /// Member-by-member comparison.
-    bool operator==(const Gains&) const = default;
-  };
+  /// The observer bandwidth ω_o > 0 [rad/s]: every pole of the estimation error at −ω_o.
+  using Gains = detail::BandwidthGains<S, BandwidthExtendedStateObserver>;
   /// The chain observer with l_i = C(N + 1, i)·ω_o^i.
   [[nodiscard]] static detail::LinearObserverModel<N + 1> model(const Gains& g) noexcept {
     std::array<double, N + 1> l{};

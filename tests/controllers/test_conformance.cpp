@@ -348,6 +348,40 @@ struct LevantDifferentiatorCase {
   }
 };
 
+// The linear observers (observers/linear_observer.hpp): the Q-filter DOB, the ESO and the HGO.
+template <class V>
+struct LinearDisturbanceObserverCase {
+  using S = S_<V>;
+  using type = LinearDisturbanceObserver<V>;
+  static typename type::Gains gains() { return {S(30)}; }
+  static typename type::Gains other_gains() { return {S(60)}; }
+  static typename type::Gains bad_gains() { return {S(-30)}; }
+  static constexpr const char* bad_parameter = "bandwidth";
+  static type make(const typename type::Gains& g) { return type(g); }
+};
+
+template <class V>
+struct ExtendedStateObserverCase {
+  using S = S_<V>;
+  using type = ExtendedStateObserver<V>;
+  static typename type::Gains gains() { return {S(40)}; }
+  static typename type::Gains other_gains() { return {S(25)}; }
+  static typename type::Gains bad_gains() { return {S(0)}; }
+  static constexpr const char* bad_parameter = "bandwidth";
+  static type make(const typename type::Gains& g) { return type(g); }
+};
+
+template <class V>
+struct HighGainObserverCase {
+  using S = S_<V>;
+  using type = HighGainObserver<V>;
+  static typename type::Gains gains() { return {{S(3), S(2)}, S(0.02)}; }
+  static typename type::Gains other_gains() { return {{S(2), S(1)}, S(0.05)}; }
+  static typename type::Gains bad_gains() { return {{S(3), S(2)}, S(-0.02)}; }
+  static constexpr const char* bad_parameter = "epsilon";
+  static type make(const typename type::Gains& g) { return type(g); }
+};
+
 // ---- composites ------------------------------------------------------------------------
 
 template <class V>
@@ -549,7 +583,8 @@ namespace conf = hosm::test::conformance;
 #ifndef HOSM_ESTIMATORS
 #define HOSM_ESTIMATORS                                                                      \
   (SuperTwistingObserverCase, SuperTwistingFilterCase, NonlinearManifoldFilterCase,          \
-   FilterCascadeCase, LevantDifferentiatorCase)
+   FilterCascadeCase, LevantDifferentiatorCase, LinearDisturbanceObserverCase,               \
+   ExtendedStateObserverCase, HighGainObserverCase)
 #endif
 #ifndef HOSM_SCALAR_LAWS
 #define HOSM_SCALAR_LAWS (OutputFeedbackCase)

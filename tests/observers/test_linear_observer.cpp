@@ -8,6 +8,7 @@
 #include <hosm/controllers/smooth_pi.hpp>
 #include <hosm/controllers/sum.hpp>
 #include <hosm/core/concepts.hpp>
+#include <hosm/core/tuning.hpp>
 #include <hosm/observers/linear_observer.hpp>
 #include <hosm/observers/super_twisting_observer.hpp>
 #include <hosm/paper/laws.hpp>
@@ -43,6 +44,8 @@ static_assert(hosm::DisturbanceObserver<LinearDisturbanceObserver<double>>);
 static_assert(hosm::DisturbanceObserver<ExtendedStateObserver<Eigen::Vector3f>>);
 static_assert(hosm::DisturbanceObserver<HighGainObserver<float>>);
 static_assert(!hosm::ControlLaw<ExtendedStateObserver<double>>);
+static_assert(hosm::Tunable<HighGainObserver<double>> && hosm::Restorable<HighGainObserver<double>>);
+static_assert(hosm::Tunable<LinearDisturbanceObserver<float>> && hosm::Restorable<ExtendedStateObserver<float>>);
 
 }  // namespace
 

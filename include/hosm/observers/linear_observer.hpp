@@ -318,7 +318,7 @@ class LinearObserver {
   [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, x_}; }
 
   /// The gains now.
-  [[nodiscard]] const Gains& gains() const noexcept { return gains_; }
+  [[nodiscard]] Gains gains() const noexcept { return gains_; }
   /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
   /// nothing. x̂ is kept.
   ConfigStatus set_gains(const Gains& g) noexcept {

@@ -264,6 +264,20 @@ int run(const Options& o) {
         "paper eq. (14)", [] { return paper::eq14_law<S>(); });
   c.add("smooth PI + deadband (eq. 18)", "−10σ; α1 = 0.01, α0 = 1; deadband 2.5e-6; observer, filter as eq. 14",
         "paper eq. (18)", [] { return paper::eq18_law<S>(); });
+  // eq. (14) with the observer of eq. (15) swapped for a linear one (observers/linear_observer.hpp)
+  const auto eq14_with = [&](auto observer) {
+    return [=] {
+      return lin() + SmoothPI<S>(0.05, 5.0) +
+             DisturbanceCompensation(observer, paper::paper_filter_cascade<S>());
+    };
+  };
+  c.add("smooth PI + compensation, DOB", "as eq. 14; Q-filter DOB ω = 50 instead of observer 15",
+        "Ohishi 1987; Chen et al. 2016", eq14_with(LinearDisturbanceObserver<S>({50.0})));
+  c.add("smooth PI + compensation, ESO", "as eq. 14; linear ESO ω_o = 50 instead of observer 15",
+        "Han 2009; Gao 2003", eq14_with(ExtendedStateObserver<S>({50.0})));
+  c.add("smooth PI + compensation, HGO",
+        "as eq. 14; high-gain α = (3, 2), ε = 0.02 instead of observer 15",
+        "Khalil 2002 Sec. 14.5", eq14_with(HighGainObserver<S>({{3.0, 2.0}, 0.02})));
   c.add("smooth PI, no compensation (eq. 7)", "−10σ + α1 = 0.05, α0 = 5",
         "paper eq. (7), gains of eq. (14)", [&] { return lin() + SmoothPI<S>(0.05, 5.0); });
   c.add("super-twisting (eq. 19)", "−10σ; ρ1 = 1.05, ρ0 = 1.4", "paper eq. (19)",

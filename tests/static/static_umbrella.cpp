@@ -53,6 +53,7 @@ static_assert(Complete<hosm::ImplicitSuperTwisting<double>>);
 static_assert(Complete<hosm::Twisting<double>>);
 static_assert(Complete<hosm::ContinuousTwisting<double>>);
 static_assert(Complete<hosm::SuperTwistingObserver<double>>);             // observers/
+static_assert(Complete<hosm::ExtendedStateObserver<double>>);             // linear_observer.hpp
 static_assert(Complete<hosm::SuperTwistingFilter<double>>);               // filters/
 static_assert(Complete<hosm::NonlinearManifoldFilter<double>>);
 static_assert(Complete<hosm::PaperFilterCascade<double>>);

@@ -120,6 +120,17 @@ struct BandwidthGains {
   bool operator==(const BandwidthGains&) const = default;
 };
 
+/// What ESO and HGO share: the chain observer's N + 1 states (ŷ, …, ŷ^(N−1), f̂), f̂ a state
+/// (no feedthrough of σ).
+template <int N>
+struct ChainObserverShape {
+  static_assert(N >= 1, "the plant order N is at least 1");
+  /// N + 1 states.
+  static constexpr int states = N + 1;
+  /// f̂ = x̂_(N+1), no feedthrough of σ.
+  static constexpr bool feedthrough = false;
+};
+
 }  // namespace detail
 
 /// The parametrization of `LinearDisturbanceObserver`: the first-order Q-filter DOB
@@ -155,14 +166,9 @@ struct QFilterDisturbanceObserver {
 /// pole at −ω_o, l_i = C(N + 1, i)·ω_o^i, the coefficients of (s + ω_o)^(N+1). N = 1 is the
 /// plant of DisturbanceCompensation: l = (2ω_o, ω_o²).
 template <std::floating_point S, int N>
-struct BandwidthExtendedStateObserver {
-  static_assert(N >= 1, "the plant order N is at least 1");
+struct BandwidthExtendedStateObserver : detail::ChainObserverShape<N> {
   /// The component's name in configuration errors.
   static constexpr const char* name = "ExtendedStateObserver";
-  /// N + 1 states: ŷ, …, ŷ^(N−1), f̂.
-  static constexpr int states = N + 1;
-  /// f̂ is a state (no feedthrough of σ).
-  static constexpr bool feedthrough = false;
   /// The observer bandwidth ω_o > 0 [rad/s]: every pole of the estimation error at −ω_o.
   using Gains = detail::BandwidthGains<S, BandwidthExtendedStateObserver>;
   /// The chain observer with l_i = C(N + 1, i)·ω_o^i.
@@ -183,14 +189,9 @@ struct BandwidthExtendedStateObserver {
 /// It is the ESO's chain observer with other gains: α_i = C(N + 1, i), ε = 1/ω_o gives
 /// `ExtendedStateObserver` with bandwidth ω_o.
 template <std::floating_point S, int N>
-struct HighGainParametrization {
-  static_assert(N >= 1, "the plant order N is at least 1");
+struct HighGainParametrization : detail::ChainObserverShape<N> {
   /// The component's name in configuration errors.
   static constexpr const char* name = "HighGainObserver";
-  /// N + 1 states: ŷ, …, ŷ^(N−1), f̂.
-  static constexpr int states = N + 1;
-  /// f̂ is a state (no feedthrough of σ).
-  static constexpr bool feedthrough = false;
   /// (α_1, …, α_(N+1)) and ε.
   struct Gains {
     /// α_1 … α_(N+1): s^(N+1) + α_1·s^N + … + α_(N+1) must be Hurwitz.

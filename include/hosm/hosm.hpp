@@ -56,6 +56,8 @@
 #include "hosm/controllers/continuous_twisting.hpp"
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/controllers/first_order_smc.hpp"
+#include "hosm/controllers/fixed_time_smc.hpp"
+#include "hosm/controllers/hierarchical_smc.hpp"
 #include "hosm/controllers/generalized_super_twisting.hpp"
 #include "hosm/controllers/implicit_super_twisting.hpp"
 #include "hosm/controllers/twisting.hpp"
@@ -72,3 +74,4 @@
 #include "hosm/controllers/pid.hpp"
 #include "hosm/plants/double_integrator.hpp"
 #include "hosm/plants/inverted_pendulum_cart.hpp"
+#include "hosm/plants/overhead_crane.hpp"

@@ -7,11 +7,14 @@
 /// The finding so far: a linear term u = −k·σ (Linear, the paper's "−10σ") on the
 /// integrator-like plant σ̇ = u + f is, sampled with a zero-order hold, the map
 /// σ_{k+1} = (1 − k·T)·σ_k, stable only for |1 − k·T| < 1, i.e. k·T < 2 (for k·T ≥ 1 it
-/// already overshoots every sample: a warning too). Terms without a known discrete-time
-/// condition report nothing.
+/// already overshoots every sample: a warning too). FixedTimeSMC's β term, sampled, is stable
+/// only from |σ0| below its escape radius (2/(k2·T))^{1/(β−1)} (a warning that names it: the
+/// fixed-time claim of the sampled loop holds only inside it). Terms without a known
+/// discrete-time condition report nothing.
 /// Equations: `docs/equations.md#linear-term-stability`.
 
 #include "hosm/controllers/deadband.hpp"
+#include "hosm/controllers/fixed_time_smc.hpp"
 #include "hosm/controllers/linear.hpp"
 #include "hosm/controllers/sampled_controller.hpp"
 #include "hosm/controllers/sum.hpp"
@@ -56,6 +59,16 @@ void stability_findings(const Linear<V>& term, double T, StabilityReport& r) {
                          " >= 1: the sampled loop overshoots zero every sample (stable only "
                          "below 2)");
   }
+}
+
+template <Signal V>
+void stability_findings(const FixedTimeSMC<V>& term, double T, StabilityReport& r) {
+  const auto g = term.gains();
+  const double radius = static_cast<double>(term.sampled_escape_radius(static_cast<scalar_of<V>>(T)));
+  r.warnings.push_back("FixedTimeSMC k2 = " + gain_text(static_cast<double>(g.k2)) + ", beta = " +
+                       gain_text(static_cast<double>(g.beta)) + " at T = " + gain_text(T) +
+                       " s: the sampled loop diverges from |sigma0| > (2/(k2*T))^(1/(beta-1)) = " +
+                       gain_text(radius) + "; its settling-time bound holds only below that");
 }
 
 template <ControlLaw Term>

@@ -14,8 +14,9 @@
 //    (`requires std::floating_point<signal_type>`): every property on float and double, and no
 //    vector-channel property (it has no vector form).
 //  - STATE_FEEDBACK_LAWS: DiscreteLQR, whose signal is the plant's full state (an N-vector,
-//    here N = 3): every property on the vector signals, and no channel property (its channels
-//    are coupled through K).
+//    here N = 3), and HierarchicalSMC on the overhead crane's 4-state (the list's vector only
+//    gives it its scalar): every property on the vector signals, and no channel property (their
+//    channels are coupled).
 #include "support/conformance.hpp"
 
 #include <hosm/hosm.hpp>
@@ -508,6 +509,35 @@ struct DiscreteLQRCase {
   }
 };
 
+/// FixedTimeSMC (Polyakov 2012): stateless, channelwise.
+template <class V>
+struct FixedTimeSMCCase {
+  using S = S_<V>;
+  using type = FixedTimeSMC<V>;
+  static typename type::Gains gains() { return {S(1), S(1), S(0.5), S(0.5), S(1.5)}; }
+  static typename type::Gains other_gains() { return {S(2), S(0.5), S(0), S(0.7), S(2.2)}; }
+  static typename type::Gains bad_gains() { return {S(1), S(1), S(0.5), S(1.5), S(1.5)}; }
+  static constexpr const char* bad_parameter = "alpha";
+  static type make(const typename type::Gains& g) { return type(g.k1, g.k2, g.k3, g.alpha, g.beta); }
+};
+
+/// HierarchicalSMC on the overhead crane: a full-state law on the crane's 4-vector whatever
+/// the list's vector (only its scalar is taken), channels coupled (no channel property).
+template <class V>
+struct HierarchicalSMCCase {
+  using S = S_<V>;
+  using type = HierarchicalSMC<OverheadCrane<S>>;
+  static typename type::Gains gains() { return {S(0.5), S(4), S(-1), S(2), S(0.5), S(0.05), S(1)}; }
+  static typename type::Gains other_gains() { return {S(1), S(2), S(-0.5), S(1), S(1), S(0.1), S(0)}; }
+  static typename type::Gains bad_gains() {
+    auto g = gains();
+    g.boundary_layer = S(0);
+    return g;
+  }
+  static constexpr const char* bad_parameter = "boundary_layer";
+  static type make(const typename type::Gains& g) { return type(OverheadCrane<S>{}, g); }
+};
+
 /// OutputFeedback: super-twisting on σ̂ = ė + 5e, ė from a first-order differentiator of y.
 template <class S>
 struct OutputFeedbackCase {
@@ -544,7 +574,7 @@ namespace conf = hosm::test::conformance;
    TwistingCase, ContinuousTwistingCase, IntegratedTwistingCase, DeadbandedCase,              \
    DisturbanceCompensationCase, Eq14SumCase, DeadbandedSumCase, InputGainCase,                \
    ObserverCompensationCase, PIDCase, PIDBackCalculationCase, NestedHOSMCase,                \
-   QuasiContinuousHOSMCase)
+   QuasiContinuousHOSMCase, FixedTimeSMCCase)
 #endif
 #ifndef HOSM_ESTIMATORS
 #define HOSM_ESTIMATORS                                                                      \
@@ -555,7 +585,7 @@ namespace conf = hosm::test::conformance;
 #define HOSM_SCALAR_LAWS (OutputFeedbackCase)
 #endif
 #ifndef HOSM_STATE_FEEDBACK_LAWS
-#define HOSM_STATE_FEEDBACK_LAWS (DiscreteLQRCase)
+#define HOSM_STATE_FEEDBACK_LAWS (DiscreteLQRCase, HierarchicalSMCCase)
 #endif
 #define HOSM_SIGNALS (float, double, Eigen::Vector3f, Eigen::Vector3d)
 #define HOSM_VECTORS (Eigen::Vector3f, Eigen::Vector3d)

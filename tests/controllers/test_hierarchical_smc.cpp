@@ -106,29 +106,23 @@ TEST_CASE("HierarchicalSMC: gains are rejected naming the parameter",
                          Catch::Matchers::MessageMatches(
                              Catch::Matchers::ContainsSubstring(std::string("'") + name + "'")));
   };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const struct {
+    double G::*member;
+    double value;
+    const char* name;
+  } bad[] = {{&G::c1, 0.0, "c1"},       {&G::c2, -1.0, "c2"},
+             {&G::alpha, 0.0, "alpha"}, {&G::kappa, -1.0, "kappa"},
+             {&G::eta, nan, "eta"},     {&G::boundary_layer, 0.0, "boundary_layer"},
+             {&G::target, inf, "target"}};
+  for (const auto& b : bad) {
+    G g = crane_gains<double>();
+    g.*b.member = b.value;
+    rejected(g, b.name);
+  }
   G g = crane_gains<double>();
-  g.c1 = 0.0;
-  rejected(g, "c1");
-  g = crane_gains<double>();
-  g.c2 = -1.0;
-  rejected(g, "c2");
-  g = crane_gains<double>();
-  g.alpha = 0.0;
-  rejected(g, "alpha");
-  g = crane_gains<double>();
-  g.kappa = -1.0;
-  rejected(g, "kappa");
-  g = crane_gains<double>();
-  g.eta = std::numeric_limits<double>::quiet_NaN();
-  rejected(g, "eta");
-  g = crane_gains<double>();
-  g.boundary_layer = 0.0;
-  rejected(g, "boundary_layer");
-  g = crane_gains<double>();
-  g.target = std::numeric_limits<double>::infinity();
-  rejected(g, "target");
   Law<double> law(crane, crane_gains<double>());
-  g = crane_gains<double>();
   g.target = 2.0;  // a new set point, through set_gains
   REQUIRE(law.set_gains(g).ok());
   CHECK(law.gains().target == 2.0);

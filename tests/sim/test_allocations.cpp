@@ -33,6 +33,8 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/actuators/lag_cascade.hpp"
 #include "hosm/controllers/discrete_lqr.hpp"
+#include "hosm/controllers/fixed_time_smc.hpp"
+#include "hosm/controllers/hierarchical_smc.hpp"
 #include "hosm/controllers/input_gain.hpp"
 #include "hosm/controllers/nested_hosm.hpp"
 #include "hosm/controllers/quasi_continuous_hosm.hpp"
@@ -40,6 +42,7 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 #include "hosm/core/signal.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/plants/inverted_pendulum_cart.hpp"
+#include "hosm/plants/overhead_crane.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
 #include "hosm/sim/euler.hpp"
 #include "hosm/sim/rk4.hpp"
@@ -445,4 +448,31 @@ TEMPLATE_TEST_CASE("arbitrary-order HOSM: NestedHOSM and QuasiContinuousHOSM upd
                       T),
         sigma);
   }
+}
+
+// Fixed-time SMC and hierarchical SMC on the overhead crane (issue 17 item 3): updates and a
+// crane loop step allocate nothing.
+TEMPLATE_TEST_CASE("FixedTimeSMC updates allocate nothing", "[controllers][allocations]", double,
+                   Eigen::Vector4f) {
+  using V = TestType;
+  using S = hosm::scalar_of<V>;
+  check_controller_updates(
+      hosm::sampled(hosm::FixedTimeSMC<V>(S(1), S(1), S(0.5), S(0.5), S(1.5)), S(1e-3)),
+      sigma_sequence<V>());
+}
+
+TEST_CASE("HierarchicalSMC updates and crane loop steps allocate nothing",
+          "[controllers][allocations]") {
+  const hosm::OverheadCrane<double> crane;
+  const hosm::HierarchicalSMC<hosm::OverheadCrane<double>> law(
+      crane, {0.5, 4.0, -1.0, 2.0, 0.5, 0.05, 1.0});
+  static_assert(noexcept(law.output(std::declval<const hosm::Sample<Eigen::Vector4d>&>())));
+  auto loop = hosm::make_loop<hosm::RK4>(crane, hosm::sampled(law, 1e-3),
+                                         hosm::StateFeedbackInput<double, 4, 1>{}, 10);
+  const Allocations a = allocations_during([&] {
+    for (int k = 0; k < 200; ++k) loop.step();
+  });
+  require_none(a);
+  CHECK(loop.sample_index() == 200);
+  CHECK(loop.plant_state()[0] > 0.0);  // it ran: the cart moved towards the target
 }

@@ -54,11 +54,11 @@ TEMPLATE_TEST_CASE("HierarchicalSMC: closed form and dS/dt = -kappa*S - eta*sat(
     const S s1 = g.c1 * (x[0] - g.target) + x[1];
     const S s2 = g.c2 * x[2] + x[3];
     const S surface = g.alpha * s1 + s2;
-    CHECK_THAT(law.surface(x), Catch::Matchers::WithinAbs(surface, S(1e-6)));
+    CHECK_THAT(law.surface(x), Catch::Matchers::WithinAbs(static_cast<double>(surface), 1e-6));
     const X dx = crane.derivative(S(0), x, u[0]);
     const S ds = g.alpha * (g.c1 * x[1] + dx[1]) + g.c2 * x[3] + dx[3];
     const S sat = std::fmax(S(-1), std::fmin(S(1), surface / g.boundary_layer));
-    CHECK_THAT(ds, Catch::Matchers::WithinAbs(-g.kappa * surface - g.eta * sat, S(2e-5)));
+    CHECK_THAT(ds, Catch::Matchers::WithinAbs(static_cast<double>(-g.kappa * surface - g.eta * sat), 2e-5));
   }
 }
 
@@ -83,8 +83,10 @@ TEMPLATE_TEST_CASE("HierarchicalSMC: moves the crane to the target with the sway
   CAPTURE(max_sway, late_sway, max_force, max_overshoot, x.transpose());
   // Measured: max sway 0.0598 rad (double and float), sway after 15 s 4.3e-6 rad (double) and
   // 6.6e-7 rad (float), max |F| 0.676 N, no overshoot, final |x − 1| 4e-6 m (double) and
-  // 3.5e-4 m (float, the cart creeps in its boundary layer). The bounds leave a margin of
-  // 1.7x on the sway and force, and 3x on the float position.
+  // 3.5e-4 m (float). The float cart stops there with ẋ = 1.7e-4 m/s: an RK4 sub-step moves it
+  // by h·ẋ ≈ 1.7e-8 m, below half an ulp of x ≈ 1 (6e-8), so the float integration absorbs
+  // the increment (the law still sees ẋ ≠ 0; the double run reaches |x − 1| < 1e-9 by 30 s).
+  // The bounds leave a margin of 1.7x on the sway and force, and 3x on the float position.
   CHECK(max_sway < 0.1);          // the sway stays bounded while the cart moves
   CHECK(late_sway < 1e-4);        // and is damped out at the target
   CHECK(std::fabs(static_cast<double>(x[0]) - 1.0) < 1e-3);

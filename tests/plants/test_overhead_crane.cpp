@@ -41,14 +41,14 @@ TEMPLATE_TEST_CASE("OverheadCrane: the accelerations satisfy the Lagrange equati
                  force;
     const S r2 = p.rope_length * thdd + std::cos(theta) * xdd + p.gravity * std::sin(theta);
     CAPTURE(theta);
-    CHECK_THAT(r1, WithinAbs(S(0), S(1e-5)));
-    CHECK_THAT(r2, WithinAbs(S(0), S(1e-5)));
+    CHECK_THAT(r1, WithinAbs(0.0, 1e-5));
+    CHECK_THAT(r2, WithinAbs(0.0, 1e-5));
     CHECK(dx[0] == x[1]);
     CHECK(dx[2] == x[3]);
     // The affine form is the same model: ẍ = f1 + b1·F, θ̈ = f2 + b2·F.
     const auto a = crane.affine_form(x);
-    CHECK_THAT(a.f1 + a.b1 * force, WithinAbs(xdd, S(1e-5)));
-    CHECK_THAT(a.f2 + a.b2 * force, WithinAbs(thdd, S(1e-5)));
+    CHECK_THAT(a.f1 + a.b1 * force, WithinAbs(static_cast<double>(xdd), 1e-5));
+    CHECK_THAT(a.f2 + a.b2 * force, WithinAbs(static_cast<double>(thdd), 1e-5));
   }
 }
 

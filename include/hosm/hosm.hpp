@@ -13,6 +13,7 @@
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
+#include "hosm/core/zero_order_hold.hpp"
 
 #include "hosm/sim/csv_recorder.hpp"
 #include "hosm/sim/euler.hpp"

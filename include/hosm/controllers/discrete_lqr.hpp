@@ -9,6 +9,7 @@
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
+#include "hosm/core/zero_order_hold.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -45,34 +46,6 @@ template <class Mat>
   return config::ok;
 }
 
-/// e^X by scaling and squaring with the diagonal (6, 6) Padé approximant (Golub & Van Loan,
-/// "Matrix Computations", 4th ed., Algorithm 9.3.1): X is scaled by 2^−j so that
-/// ‖X/2^j‖_∞ ≤ 1/2, where the approximant's relative error bound is 3.4·10⁻¹⁶, and the result
-/// squared j times. Used instead of Eigen's unsupported MatrixFunctions, whose instantiation
-/// cost 11.5 s of compile time per matrix size (g++ 12 -g, measured); this one is products and
-/// one LU solve. On 24 000 random 2×2, 3×3 and 5×5 matrices with ‖X‖ up to about 50 it agrees
-/// with Eigen's `exp()` to 3.4·10⁻¹³ of the largest entry (measured).
-template <class Mat>
-[[nodiscard]] Mat matrix_exponential(const Mat& x) {
-  const double norm = x.cwiseAbs().rowwise().sum().maxCoeff();
-  const int j = norm > 0.5 ? std::ilogb(norm) + 2 : 0;
-  const Mat a = x * std::ldexp(1.0, -j);
-  constexpr int q = 6;
-  Mat power = a;
-  double c = 0.5;
-  Mat numerator = Mat::Identity() + c * a;
-  Mat denominator = Mat::Identity() - c * a;
-  for (int k = 2; k <= q; ++k) {
-    c *= static_cast<double>(q - k + 1) / static_cast<double>(k * (2 * q - k + 1));
-    power = (a * power).eval();
-    numerator += c * power;
-    denominator += (k % 2 == 0 ? c : -c) * power;
-  }
-  Mat f = Eigen::PartialPivLU<Mat>(denominator).solve(numerator);
-  for (int i = 0; i < j; ++i) f = (f * f).eval();
-  return f;
-}
-
 /// The spectral radius max|λ(M)| by Gelfand's formula, ρ = lim ‖M^(2^i)‖^(1/2^i), with 60
 /// squarings, each power rescaled to max|·| = 1 and the logarithms of the scales accumulated
 /// (so nothing overflows). The max-entry norm of M^n lies between ρⁿ/n_rows and a constant
@@ -106,7 +79,7 @@ template <class Mat>
 ///
 /// minimizing Σ_k (x_kᵀQx_k + u_kᵀRu_k) for x_{k+1} = A_d·x_k + B_d·u_k, the exact ZOH
 /// discretization of dx/dt = A·x + B·u at the period T: exp([[A, B], [0, 0]]·T) =
-/// [[A_d, B_d], [0, I]] (Van Loan 1978; the exponential by Padé scaling and squaring).
+/// [[A_d, B_d], [0, I]] (Van Loan 1978; core/zero_order_hold.hpp).
 /// The DARE is solved at construction, in double precision whatever S is, by the
 /// structure-preserving doubling algorithm (Chu, Fan, Lin & Wang, Int. J. Control 77(8), 2004;
 /// reviewed by Poloni, "Iterative and doubling algorithms for Riccati-type matrix equations: a
@@ -281,14 +254,9 @@ class DiscreteLQR {
       return d;
     }
 
-    // ZOH: exp([[A, B], [0, 0]]·T) = [[A_d, B_d], [0, I]].
-    constexpr int NM = N + M;
-    Eigen::Matrix<double, NM, NM> aug = Eigen::Matrix<double, NM, NM>::Zero();
-    aug.template topLeftCorner<N, N>() = A * static_cast<double>(sample_period);
-    aug.template topRightCorner<N, M>() = B * static_cast<double>(sample_period);
-    const Eigen::Matrix<double, NM, NM> phi = detail::matrix_exponential(aug);
-    d.ad = phi.template topLeftCorner<N, N>();
-    d.bd = phi.template topRightCorner<N, M>();
+    const DiscreteLinearSystem<N, M> zoh = zero_order_hold(A, B, static_cast<double>(sample_period));
+    d.ad = zoh.a;
+    d.bd = zoh.b;
 
     // Structure-preserving doubling.
     DN Aj = d.ad;

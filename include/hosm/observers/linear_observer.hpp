@@ -11,6 +11,7 @@
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
+#include "hosm/core/zero_order_hold.hpp"
 
 #include <Eigen/Core>
 
@@ -32,31 +33,6 @@ struct LinearObserverModel {
   Eigen::Matrix<double, 1, M> c;
   double d;
 };
-
-/// The exact ZOH transition of `m` over T (Van Loan 1978):
-///   exp([[a, b], [0, 0]]·T) = [[Φ, Γ], [0, I]],  x̂_{k+1} = Φ·x̂_k + Γ·[σ_k; u_k],
-/// by scaling and squaring a 20-term Taylor series (the scaled matrix has 1-norm ≤ ½, so the
-/// truncation is below 2⁻²⁰/20! relative: double precision).
-template <int M>
-[[nodiscard]] Eigen::Matrix<double, M + 2, M + 2> zoh_transition(const LinearObserverModel<M>& m,
-                                                                 double T) noexcept {
-  using Aug = Eigen::Matrix<double, M + 2, M + 2>;
-  Aug x = Aug::Zero();
-  x.template topLeftCorner<M, M>() = m.a * T;
-  x.template topRightCorner<M, 2>() = m.b * T;
-  const double norm = x.cwiseAbs().colwise().sum().maxCoeff();
-  int squarings = 0;
-  if (norm > 0.5) (void)std::frexp(norm / 0.5, &squarings);
-  x /= std::ldexp(1.0, squarings);
-  Aug term = Aug::Identity();
-  Aug sum = Aug::Identity();
-  for (int k = 1; k <= 20; ++k) {
-    term = (term * x) / double(k);
-    sum += term;
-  }
-  for (int s = 0; s < squarings; ++s) sum = (sum * sum).eval();
-  return sum;
-}
 
 /// The chain observer of ESO and HGO for y^(n) = f + u (n = N), M = N + 1 states
 /// (ŷ, …, ŷ^(n−1), f̂), injection gains l_1…l_M on y − ŷ:
@@ -348,11 +324,11 @@ class LinearObserver {
     period_ = scalar_type(0);  // Φ, Γ recomputed at the next advance
   }
   void discretize(scalar_type T) noexcept {
-    const auto e = detail::zoh_transition(model_, static_cast<double>(T));
+    const DiscreteLinearSystem<states, 2> e = zero_order_hold(model_.a, model_.b, static_cast<double>(T));
     for (int i = 0; i < states; ++i) {
-      for (int j = 0; j < states; ++j) phi_[idx(i)][idx(j)] = static_cast<scalar_type>(e(i, j));
-      gamma_[idx(i)][0] = static_cast<scalar_type>(e(i, states));
-      gamma_[idx(i)][1] = static_cast<scalar_type>(e(i, states + 1));
+      for (int j = 0; j < states; ++j) phi_[idx(i)][idx(j)] = static_cast<scalar_type>(e.a(i, j));
+      gamma_[idx(i)][0] = static_cast<scalar_type>(e.b(i, 0));
+      gamma_[idx(i)][1] = static_cast<scalar_type>(e.b(i, 1));
     }
     period_ = T;
   }

@@ -552,7 +552,7 @@ struct FixedTimeSMCCase {
   static typename type::Gains other_gains() { return {S(2), S(0.5), S(0), S(0.7), S(2.2)}; }
   static typename type::Gains bad_gains() { return {S(1), S(1), S(0.5), S(1.5), S(1.5)}; }
   static constexpr const char* bad_parameter = "alpha";
-  static type make(const typename type::Gains& g) { return type(g.k1, g.k2, g.k3, g.alpha, g.beta); }
+  static type make(const typename type::Gains& g) { return type(g); }
 };
 
 /// HierarchicalSMC on the overhead crane: a full-state law on the crane's 4-vector whatever

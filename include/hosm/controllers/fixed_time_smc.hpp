@@ -7,6 +7,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -78,11 +79,10 @@ class FixedTimeSMC {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
+  /// From the Gains aggregate; the same preconditions.
+  explicit FixedTimeSMC(const Gains& g) : g_(g) { enforce(g_.check()); }
   /// Preconditions as in `Gains::check` (else std::invalid_argument naming the parameter).
   FixedTimeSMC(scalar_type k1, scalar_type k2, scalar_type k3, scalar_type alpha,
                scalar_type beta)

@@ -8,6 +8,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/math.hpp"
+#include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/plants/overhead_crane.hpp"
 
@@ -94,10 +95,7 @@ class HierarchicalSMC {
     bool operator==(const Gains&) const = default;
   };
   /// Stateless: the state is empty.
-  struct State {
-    /// Member-by-member comparison.
-    bool operator==(const State&) const = default;
-  };
+  using State = NoState;
 
   /// The model (its parameters give f1, b1, f2, b2) and the gains; preconditions as in
   /// `Gains::check` (else std::invalid_argument naming the parameter).

@@ -339,6 +339,11 @@ def main() -> int:
         baselined.update(todo)
         print(f"baseline: {' '.join(todo)} green ({time.monotonic() - b0:.0f} s)", flush=True)
 
+    # The CI subset's targets are baselined together, so that ninja builds them side by side
+    # (-j jobs; one at a time before each mutant, they left a core idle: 123 s of the CI
+    # subset's 249 s were baselines, one TU each). The rest are baselined as they come.
+    baseline(sorted({t for m in runnable if m.ci for t in m.targets}))
+
     # 2. The mutants, one at a time.
     for n, m in enumerate(runnable, start=1):
         baseline(m.targets)

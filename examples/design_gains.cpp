@@ -247,8 +247,8 @@ int run(int argc, char** argv) {
   const double smooth_measured =
       simulate(plant, design::make_smooth_controller<double>(b), o, [&](const auto& c) {
         const auto& comp = design::compensation<double>(c.law());
-        observer_ok = comp.observer().convergence().converged();
-        filter_ok = comp.filter().convergence().converged();
+        observer_ok = comp.observer().telemetry().convergence.converged();
+        filter_ok = comp.filter().telemetry().convergence.converged();
       });
   const double st_measured =
       simulate(plant, design::make_super_twisting_controller<double>(b), o, [](const auto&) {});

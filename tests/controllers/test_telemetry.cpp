@@ -45,6 +45,18 @@ TEMPLATE_TEST_CASE("law.get<T>() reaches the one component of type T, as term<I>
   CHECK(ot.sigma_hat == o.sigma_hat());
   CHECK(ot.error == o.error());
   CHECK(ot.integral == o.integral());
+  // The filter cascade's: each stage's values, and its convergence monitor the worse of the
+  // two stages' (the paper's eq. 14 has no rule set, so neither has converged).
+  const auto& f = law.template get<Filter>();
+  const auto ft = f.telemetry();
+  CHECK(ft.first.z3 == f.first().state().z3);
+  CHECK(ft.first.integral == f.first().state().integral);
+  CHECK(ft.second.z1 == f.second().state().z1);
+  CHECK(ft.second.manifold == f.second().state().manifold);
+  CHECK_FALSE(ft.convergence.converged());
+  CHECK(ft.convergence.measure ==
+        hosm::worse_of(ft.first.convergence, ft.second.convergence).measure);
+  CHECK_FALSE(ot.convergence.converged());
   const auto ct = law.template get<Comp>().telemetry();
   CHECK(ct.estimate == law.template term<2>().estimate());
   CHECK(ct.smooth_estimate == law.template term<2>().smooth_estimate());

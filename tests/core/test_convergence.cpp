@@ -111,7 +111,7 @@ ConvergenceTelemetry<double> observe(double a, double w, double rho1, double rho
       sigma += T / 10 * a * std::sin(w * t);
     }
   }
-  return obs.convergence();
+  return obs.telemetry().convergence;
 }
 }  // namespace
 
@@ -137,13 +137,13 @@ TEMPLATE_TEST_CASE("the filter stages report whether they track their input", ""
     cascade.second().set_convergence_rule({S(0.01), 50});
     for (int k = 0; k < 8000; ++k) cascade.advance(std::sin(w * S(k) * T), T);
     if (w == S(1)) {
-      CHECK(cascade.first().convergence().converged());
-      CHECK(cascade.second().convergence().converged());
-      CHECK(cascade.convergence().converged());
+      CHECK(cascade.first().telemetry().convergence.converged());
+      CHECK(cascade.second().telemetry().convergence.converged());
+      CHECK(cascade.telemetry().convergence.converged());
     } else {
-      CHECK_FALSE(cascade.first().convergence().converged());
-      CHECK_FALSE(cascade.convergence().converged());
-      CHECK(cascade.convergence().measure > S(0.01));
+      CHECK_FALSE(cascade.first().telemetry().convergence.converged());
+      CHECK_FALSE(cascade.telemetry().convergence.converged());
+      CHECK(cascade.telemetry().convergence.measure > S(0.01));
     }
   }
 }
@@ -176,9 +176,9 @@ TEST_CASE("the differentiator reports converged on a signal within L, not on one
     d.initialize(0.0);
     for (int k = 0; k < 10000; ++k) d.advance(std::sin(w * k * T), T);
     if (w == 1.0) {
-      CHECK(d.convergence().converged());
+      CHECK(d.telemetry().convergence.converged());
     } else {
-      CHECK_FALSE(d.convergence().converged());
+      CHECK_FALSE(d.telemetry().convergence.converged());
     }
   }
 }

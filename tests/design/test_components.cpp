@@ -100,9 +100,9 @@ TEMPLATE_TEST_CASE("designed components are built with the gains and rules, floa
   CHECK(f.second().k1() == static_cast<S>(fd.k1));
   CHECK(f.second().k2() == static_cast<S>(fd.k2));
   CHECK(f.second().manifold_gain() == static_cast<S>(0.2));
-  CHECK(f.first().convergence().tolerance == static_cast<S>(fd.stage_rule.tolerance));
-  CHECK(f.second().convergence().tolerance == static_cast<S>(fd.manifold_rule.tolerance));
-  CHECK(o.convergence().tolerance == static_cast<S>(od.rule.tolerance));
+  CHECK(f.first().telemetry().convergence.tolerance == static_cast<S>(fd.stage_rule.tolerance));
+  CHECK(f.second().telemetry().convergence.tolerance == static_cast<S>(fd.manifold_rule.tolerance));
+  CHECK(o.telemetry().convergence.tolerance == static_cast<S>(od.rule.tolerance));
 }
 
 TEST_CASE("differentiator gains are lambda_{n-i} * L^((i+1)/(n+1)), as LevantDifferentiator's") {
@@ -115,7 +115,7 @@ TEST_CASE("differentiator gains are lambda_{n-i} * L^((i+1)/(n+1)), as LevantDif
   CHECK(near(d2.rule.tolerance, design::calibration::differentiator_innovation[2] * L * 1e-9));
   const auto made = d2.make<double, 2>();
   CHECK(made.gain(1) == ref.gain(1));
-  CHECK(made.convergence().tolerance == d2.rule.tolerance);
+  CHECK(made.telemetry().convergence.tolerance == d2.rule.tolerance);
   // Without T: gains only, no monitor band.
   const auto d5 = design::differentiator(5, L);
   CHECK_FALSE(d5.rule.enabled());

@@ -100,7 +100,7 @@ MotorRun run_motor(hosm::SampledController<Law> controller, double tf = 10.0) {
   loop.run(tf, [&](const auto& s) {
     const auto& comp = s.controller.law().template term<2>();
     const bool converged =
-        comp.observer().convergence().converged() && comp.filter().convergence().converged();
+        comp.observer().telemetry().convergence.converged() && comp.filter().telemetry().convergence.converged();
     if (converged && r.first_converged < 0) r.first_converged = s.time;
     if (!converged) r.last_not_converged = s.time;
     if (std::abs(s.time - 1.0) < 0.5e-3) r.converged_at_1s = converged;

@@ -173,12 +173,12 @@ template <class Integ = Euler>
     const auto& comp = compensation<double>(s.controller.law());
     r.max_abs_sigma = std::max(r.max_abs_sigma, std::abs(s.sigma));
     r.max_observer_error = std::max(r.max_observer_error, std::abs(comp.observer().error()));
-    r.max_stage_error = std::max(r.max_stage_error, comp.filter().first().convergence().measure);
-    r.max_manifold = std::max(r.max_manifold, comp.filter().second().convergence().measure);
+    r.max_stage_error = std::max(r.max_stage_error, comp.filter().first().telemetry().convergence.measure);
+    r.max_manifold = std::max(r.max_manifold, comp.filter().second().telemetry().convergence.measure);
   });
   const auto& comp = compensation<double>(loop.controller().law());
-  r.observer_converged = comp.observer().convergence().converged();
-  r.filter_converged = comp.filter().convergence().converged();
+  r.observer_converged = comp.observer().telemetry().convergence.converged();
+  r.filter_converged = comp.filter().telemetry().convergence.converged();
   return r;
 }
 

@@ -262,14 +262,20 @@ class LevantDifferentiator {
   /// Convergence monitor (core/convergence.hpp): the measure is the innovation |z0_k − f_k|
   /// at each advance (z0 is the one-step prediction of f); converged when it stayed within
   /// `rule.tolerance` for `rule.hold_samples` samples (hosm::design::differentiator gives the
-  /// tolerance μ0·L·T^{N+1}). Without a rule, converged() is false.
+  /// tolerance μ0·L·T^{N+1}). Without a rule, converged() is false. Read it in
+  /// `telemetry().convergence`.
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
-  /// The monitor's measure and verdict (see set_convergence_rule).
-  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
-    return monitor_.telemetry();
-  }
+
+  /// What the differentiator holds now, as plain values.
+  struct Telemetry {
+    state_array estimates;  ///< z_0 … z_N
+    /// The convergence monitor's measure and verdict (see set_convergence_rule).
+    ConvergenceTelemetry<scalar_type> convergence;
+  };
+  /// The telemetry now.
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {z_, monitor_.telemetry()}; }
 
   /// The table gains of `levant_lambdas<N>()` in scalar_type.
   [[nodiscard]] static lambda_array standard_lambdas() noexcept {

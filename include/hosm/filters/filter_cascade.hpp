@@ -127,16 +127,24 @@ class FilterCascade {
     second_.set_state(s.second);
   }
 
-  /// Both stages' convergence monitors in one (core/convergence.hpp): converged when each
-  /// stage has; otherwise the telemetry of the first stage that has not. Stages without a
-  /// `convergence()` are not monitored.
-  [[nodiscard]] auto convergence() const noexcept
+  /// Both stages' telemetry, and their convergence monitors in one (core/convergence.hpp):
+  /// converged when each stage has; otherwise the telemetry of the first stage that has not.
+  struct Telemetry {
+    typename First::Telemetry first;    ///< the first stage's
+    typename Second::Telemetry second;  ///< the second stage's
+    /// worse_of(first.convergence, second.convergence).
+    ConvergenceTelemetry<scalar_type> convergence;
+  };
+  /// The telemetry now (both stages must have one, with a convergence monitor).
+  [[nodiscard]] Telemetry telemetry() const noexcept
     requires(requires(const First& a, const Second& b) {
-      a.convergence();
-      b.convergence();
+      a.telemetry().convergence;
+      b.telemetry().convergence;
     })
   {
-    return worse_of(first_.convergence(), second_.convergence());
+    const auto a = first_.telemetry();
+    const auto b = second_.telemetry();
+    return Telemetry{a, b, worse_of(a.convergence, b.convergence)};
   }
 
  private:

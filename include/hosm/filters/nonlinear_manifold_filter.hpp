@@ -168,13 +168,25 @@ class NonlinearManifoldFilter {
 
   /// Convergence monitor (core/convergence.hpp): the measure is the manifold |J_k| at each
   /// advance; converged when it stayed within `rule.tolerance` for `rule.hold_samples`
-  /// samples (hosm::design::filter_cascade gives the tolerance).
+  /// samples (hosm::design::filter_cascade gives the tolerance). Read it in
+  /// `telemetry().convergence`.
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
-  /// The monitor's telemetry: max |J_k| over the channels and the samples within the band.
-  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
-    return monitor_.telemetry();
+
+  /// What the filter holds now, as plain values.
+  struct Telemetry {
+    V z1;        ///< the output
+    V z2;        ///< the super-twisting integral state on J
+    V integral;  ///< q = ∫sig(z3 − z1)^⅔dτ
+    V manifold;  ///< J, the manifold
+    /// The convergence monitor: max |J_k| over the channels and the samples within the band,
+    /// and converged().
+    ConvergenceTelemetry<scalar_type> convergence;
+  };
+  /// The telemetry now.
+  [[nodiscard]] Telemetry telemetry() const noexcept {
+    return {z1_, z2_, q_, manifold_, monitor_.telemetry()};
   }
 
  private:

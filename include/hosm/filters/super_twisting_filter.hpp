@@ -137,13 +137,21 @@ class SuperTwistingFilter {
   /// at each advance; converged when it stayed within `rule.tolerance` for
   /// `rule.hold_samples` samples (hosm::design::filter_cascade gives the tolerance). It does
   /// not when λ0 is below sup|ẍ| (the input's second derivative): z3 then cannot follow x.
+  /// Read it in `telemetry().convergence`.
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
   }
-  /// The monitor's telemetry: max |x_k − z3_k| over the channels and the samples within the band.
-  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
-    return monitor_.telemetry();
-  }
+
+  /// What the filter holds now, as plain values.
+  struct Telemetry {
+    V z3;        ///< the output
+    V integral;  ///< w = ∫sign(x − z3)dτ
+    /// The convergence monitor: max |x_k − z3_k| over the channels and the samples within
+    /// the band, and converged().
+    ConvergenceTelemetry<scalar_type> convergence;
+  };
+  /// The telemetry now.
+  [[nodiscard]] Telemetry telemetry() const noexcept { return {z3_, w_, monitor_.telemetry()}; }
 
  private:
   scalar_type lambda1_;

@@ -139,9 +139,14 @@ class SuperTwistingObserver {
     V sigma_hat;  ///< σ̂
     V error;  ///< e = σ − σ̂
     V integral;  ///< w = ∫sign(e)dτ
+    /// The convergence monitor (set_convergence_rule): max |σ_k − σ̂_k| over the channels and
+    /// the samples within the band, and converged().
+    ConvergenceTelemetry<scalar_type> convergence;
   };
   /// The telemetry of the last estimate.
-  [[nodiscard]] Telemetry telemetry() const noexcept { return {f_hat_, sigma_hat_, error_, w_}; }
+  [[nodiscard]] Telemetry telemetry() const noexcept {
+    return {f_hat_, sigma_hat_, error_, w_, monitor_.telemetry()};
+  }
   /// ρ0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
   [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
 
@@ -173,13 +178,10 @@ class SuperTwistingObserver {
   /// Convergence monitor (core/convergence.hpp): the measure is the output error
   /// |σ_k − σ̂_k| of each sample the observer advanced with; it has converged when that stayed
   /// within `rule.tolerance` for `rule.hold_samples` samples (hosm::design::observer gives
-  /// the tolerance for the stated bounds). Without a rule, converged() is false.
+  /// the tolerance for the stated bounds). Without a rule, converged() is false. Read it in
+  /// `telemetry().convergence`.
   void set_convergence_rule(const ConvergenceRule<scalar_type>& rule) noexcept {
     monitor_.set_rule(rule);
-  }
-  /// The monitor's telemetry: max |σ_k − σ̂_k| over the channels and the samples within the band.
-  [[nodiscard]] ConvergenceTelemetry<scalar_type> convergence() const noexcept {
-    return monitor_.telemetry();
   }
 
  private:

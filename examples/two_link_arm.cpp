@@ -13,7 +13,8 @@
 //
 //   two_link_arm [--out DIR] [--tf SECONDS]
 //
-// The arm: Slotine & Li, Applied Nonlinear Control (1991), Section 9.2, the two-link
+// The arm (hosm::TwoLinkArm, include/hosm/plants/two_link_arm.hpp): Slotine & Li, Applied
+// Nonlinear Control (1991), Section 9.2, the two-link
 // manipulator of its adaptive-control example: m1 = 1 kg, l1 = 1 m, m_e = 2 kg, δ_e = 30°,
 // I1 = 0.12 kg·m², l_c1 = 0.5 m, I_e = 0.25 kg·m², l_ce = 0.6 m, with
 //   a1 = I1 + m1·l_c1² + I_e + m_e·l_ce² + m_e·l1²,  a2 = I_e + m_e·l_ce²,
@@ -66,37 +67,14 @@ constexpr double model_scale = 0.8;  // every nominal parameter 20 % below the t
 const Vec2 lambda(10.0, 10.0);
 const Vec2 tau_max(60.0, 25.0);
 
-/// The arm of Slotine & Li 1991, Sec. 9.2, in the vertical plane; every parameter scaled by
-/// `scale` (1 for the true arm, model_scale for the controller's nominal model).
-struct Arm {
-  double a1, a2, a3, a4, g_a, g_b, delta_e;
-  explicit Arm(double scale = 1.0) {
-    const double m1 = 1, l1 = 1, me = 2, de = 30.0 * 3.141592653589793 / 180.0, I1 = 0.12,
-                 lc1 = 0.5, Ie = 0.25, lce = 0.6, g0 = 9.81;
-    a1 = scale * (I1 + m1 * lc1 * lc1 + Ie + me * lce * lce + me * l1 * l1);
-    a2 = scale * (Ie + me * lce * lce);
-    a3 = scale * me * l1 * lce * std::cos(de);
-    a4 = scale * me * l1 * lce * std::sin(de);
-    g_a = scale * (m1 * lc1 + me * l1) * g0;
-    g_b = scale * me * lce * g0;
-    delta_e = de;
-  }
-  [[nodiscard]] Mat2 M(const Vec2& q) const {
-    const double c = std::cos(q[1]), s = std::sin(q[1]);
-    Mat2 m;
-    m << a1 + 2 * a3 * c + 2 * a4 * s, a2 + a3 * c + a4 * s, a2 + a3 * c + a4 * s, a2;
-    return m;
-  }
-  /// C(q, q̇)·q̇ + g(q).
-  [[nodiscard]] Vec2 n(const Vec2& q, const Vec2& qd) const {
-    const double h = a3 * std::sin(q[1]) - a4 * std::cos(q[1]);
-    const double g2 = g_b * std::cos(q[0] + q[1] + delta_e);
-    return Vec2(-h * qd[1] * qd[0] - h * (qd[0] + qd[1]) * qd[1] + g_a * std::cos(q[0]) + g2,
-                h * qd[0] * qd[0] + g2);
-  }
-};
+/// The arm's model (include/hosm/plants/two_link_arm.hpp): Slotine & Li 1991, Sec. 9.2, in
+/// the vertical plane; the controller's nominal model has every lumped coefficient scaled by
+/// model_scale.
+using Arm = hosm::TwoLinkArmCoefficients<double>;
 
 Vec2 disturbance(double t) { return Vec2(2 * std::sin(3 * t), std::cos(2 * t)); }
+/// The true arm, Slotine & Li's parameters, with the disturbance d(t) on its joints.
+using TrueArm = hosm::TwoLinkArm<double, Vec2 (*)(double)>;
 /// q_ref, q̇_ref.
 std::array<Vec2, 2> reference(double t) {
   return {Vec2(0.5 * std::sin(t), 0.3 + 0.4 * std::sin(1.5 * t)),
@@ -122,8 +100,8 @@ struct Trace {
 
 template <class C1, class C2>
 Trace simulate(C1 c1, C2 c2, double tf, bool fault) {
-  const Arm arm(1.0);
-  const Arm nominal(model_scale);
+  const TrueArm arm({}, Vec4::Zero(), &disturbance);
+  const Arm nominal = Arm::from(arm.parameters(), model_scale);
   Vec4 x(0.1, 0.2, 0.0, 0.0);
   Vec2 q_good(x[0], x[1]), qd_good(x[2], x[3]);  // the input map's last good reading
   const auto samples = static_cast<std::size_t>(std::llround(tf / T));
@@ -150,8 +128,8 @@ Trace simulate(C1 c1, C2 c2, double tf, bool fault) {
     const Vec2 sigma = (qd - qrd) + lambda.cwiseProduct(q - qr);
     // Phase 1: virtual accelerations, torque through the nominal model, limits.
     const Vec2 v(c1.output(sigma[0]), c2.output(sigma[1]));
-    const Mat2 Mh = nominal.M(q_good);
-    const Vec2 nh = nominal.n(q_good, qd_good);
+    const Mat2 Mh = nominal.mass_matrix(q_good);
+    const Vec2 nh = nominal.bias(q_good, qd_good);
     const Vec2 tau = (Mh * v + nh).cwiseMax(-tau_max).cwiseMin(tau_max);
     // Phase 2: each law advanced with what the applied torque gives.
     const Vec2 v_applied = Mh.lu().solve(tau - nh);
@@ -167,9 +145,7 @@ Trace simulate(C1 c1, C2 c2, double tf, bool fault) {
     tr.q1_ref.push_back(qr[0]);
     tr.q2_ref.push_back(qr[1]);
     const auto rhs = [&](double tt, const Vec4& s) {
-      const Vec2 qq(s[0], s[1]), qqd(s[2], s[3]);
-      const Vec2 qdd = arm.M(qq).lu().solve(tau + disturbance(tt) - arm.n(qq, qqd));
-      return Vec4(s[2], s[3], qdd[0], qdd[1]);
+      return arm.derivative(tt, s, tau);
     };
     for (int j = 0; j < substeps; ++j)
       x = hosm::RK4::step(rhs, T * (static_cast<double>(k) + j / double(substeps)), x,

@@ -73,3 +73,4 @@
 #include "hosm/controllers/pid.hpp"
 #include "hosm/plants/double_integrator.hpp"
 #include "hosm/plants/inverted_pendulum_cart.hpp"
+#include "hosm/plants/two_link_arm.hpp"

@@ -73,4 +73,5 @@
 #include "hosm/controllers/pid.hpp"
 #include "hosm/plants/double_integrator.hpp"
 #include "hosm/plants/inverted_pendulum_cart.hpp"
+#include "hosm/plants/pmsm.hpp"
 #include "hosm/plants/two_link_arm.hpp"

@@ -8,6 +8,7 @@
 // parameter; float and double both model Plant.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/plants/pmsm.hpp"
 #include "hosm/plants/two_link_arm.hpp"
 #include "hosm/sim/rk4.hpp"
 
@@ -139,4 +140,91 @@ TEST_CASE("TwoLinkArm: bad parameters are rejected naming the parameter and floa
   const auto df = armf.derivative(0.0f, x.cast<float>(), tau.cast<float>());
   const ArmX dd = Arm{}.derivative(0.0, x, tau);
   CHECK((df.cast<double>() - dd).norm() < 1e-4 * dd.norm());
+}
+
+// ----------------------------------------------------------------------------------------------
+// PMSM
+
+namespace {
+/// A constant load torque.
+struct ConstantLoad {
+  double value;
+  double operator()(double) const noexcept { return value; }
+};
+}  // namespace
+
+using Motor = hosm::PMSM<double>;
+using MotorX = Motor::state_type;
+using Volts = Motor::input_type;
+static_assert(hosm::Plant<Motor>);
+static_assert(hosm::Plant<hosm::PMSM<float>>);
+static_assert(Motor::relative_degree == 2);
+
+TEST_CASE("PMSM: the power balance holds at any state and input", "[plants][pmsm]") {
+  hosm::PMSMParameters<double> p;
+  p.friction = 0.01;
+  const hosm::PMSM<double, ConstantLoad> motor(p, MotorX::Zero(), ConstantLoad{4.0});
+  // d/dt [0.75(L_d i_d² + L_q i_q²) + 0.5 J ω²] = 1.5 u·i − 1.5 R |i|² − B ω² − T_L ω: the
+  // cross terms p·ω·(L_q − L_d)·i_d·i_q and p·ω·ψ_f·i_q cancel between the electrical and the
+  // mechanical equations only if every coefficient is right.
+  const MotorX xs[] = {MotorX(1.0, 2.0, 50.0), MotorX(-3.0, 0.5, -120.0), MotorX(0.2, -4.0, 10.0)};
+  const Volts us[] = {Volts(10.0, 200.0), Volts(-50.0, 30.0), Volts(0.0, -100.0)};
+  for (const auto& x : xs)
+    for (const auto& u : us) {
+      const MotorX dx = motor.derivative(0.0, x, u);
+      const double de = 1.5 * (p.inductance_d * x[0] * dx[0] + p.inductance_q * x[1] * dx[1]) +
+                        p.inertia * x[2] * dx[2];
+      const double power = 1.5 * u.dot(x.head<2>()) - 1.5 * p.resistance * x.head<2>().squaredNorm() -
+                           p.friction * x[2] * x[2] - 4.0 * x[2];
+      CHECK_THAT(de, WithinAbs(power, 1e-10 * (1.0 + std::fabs(power))));
+      // And `energy` is the function whose rate that is (central difference along dx).
+      const double h = 1e-6;
+      CHECK_THAT((motor.energy(x + h * dx) - motor.energy(x - h * dx)) / (2 * h),
+                 WithinAbs(de, 1e-6 * (1.0 + std::fabs(de))));
+    }
+}
+
+TEST_CASE("PMSM: constant voltages reach the steady state computed by hand", "[plants][pmsm]") {
+  hosm::PMSMParameters<double> p;
+  p.friction = 0.01;
+  const double load = 5.0;
+  const hosm::PMSM<double, ConstantLoad> motor(p, MotorX::Zero(), ConstantLoad{load});
+  // Equilibrium i_d = −1 A, ω = 100 rad/s: the torque 1.5·3·(0.545 + (0.036 − 0.051)·(−1))·i_q
+  // = 2.52·i_q must equal B·ω + T_L = 1 + 5 = 6 N·m, so i_q = 6/2.52 A; the voltages follow
+  // from di/dt = 0: u_d = R·i_d − p·ω·L_q·i_q = −3.6 − 15.3·i_q,
+  // u_q = R·i_q + p·ω·(L_d·i_d + ψ_f) = 3.6·i_q + 300·0.509.
+  const double id = -1.0, w = 100.0, iq = 6.0 / 2.52;
+  const Volts u(-3.6 - 15.3 * iq, 3.6 * iq + 300 * 0.509);
+  CHECK(motor.derivative(0.0, MotorX(id, iq, w), u).norm() < 1e-12);
+  CHECK_THAT(motor.torque(MotorX(id, iq, w)), WithinRel(6.0, 1e-14));
+  // From rest the motor runs up to it (the open loop is stable at this point).
+  const MotorX x = rk4_run(motor, MotorX::Zero(), u, 6.0, 1e-4);
+  CHECK_THAT(x[0], WithinAbs(id, 1e-6));
+  CHECK_THAT(x[1], WithinAbs(iq, 1e-6));
+  CHECK_THAT(x[2], WithinAbs(w, 1e-4));
+}
+
+TEST_CASE("PMSM: bad parameters are rejected naming the parameter and float works",
+          "[plants][pmsm]") {
+  hosm::PMSMParameters<double> p;
+  p.inductance_q = 0;
+  auto s = Motor::check(p);
+  REQUIRE_FALSE(s.ok());
+  CHECK(std::string(s.parameter) == "inductance_q");
+  CHECK_THROWS_AS(Motor(p), std::invalid_argument);
+  p = {};
+  p.pole_pairs = 0;
+  s = Motor::check(p);
+  CHECK(std::string(s.parameter) == "pole_pairs");
+  CHECK(s.value == 0);
+  p = {};
+  p.friction = -0.1;
+  CHECK(std::string(Motor::check(p).parameter) == "friction");
+  CHECK(std::string(Motor::check({}, MotorX(0, INFINITY, 0)).parameter) == "x0");
+  const hosm::PMSM<float> motorf;
+  const MotorX x(1.0, 2.0, 50.0);
+  const Volts u(10.0, 200.0);
+  const MotorX dd = Motor{}.derivative(0.0, x, u);
+  CHECK((motorf.derivative(0.0f, x.cast<float>(), u.cast<float>()).cast<double>() - dd).norm() <
+        1e-5 * dd.norm());
 }

@@ -9,6 +9,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/plants/pmsm.hpp"
+#include "hosm/plants/surface_vessel.hpp"
 #include "hosm/plants/two_link_arm.hpp"
 #include "hosm/sim/rk4.hpp"
 
@@ -226,5 +227,102 @@ TEST_CASE("PMSM: bad parameters are rejected naming the parameter and float work
   const Volts u(10.0, 200.0);
   const MotorX dd = Motor{}.derivative(0.0, x, u);
   CHECK((motorf.derivative(0.0f, x.cast<float>(), u.cast<float>()).cast<double>() - dd).norm() <
+        1e-5 * dd.norm());
+}
+
+// ----------------------------------------------------------------------------------------------
+// SurfaceVessel
+
+using Vessel = hosm::SurfaceVessel<double>;
+using VesselX = Vessel::state_type;
+using Tau = Vessel::input_type;
+static_assert(hosm::Plant<Vessel>);
+static_assert(hosm::Plant<hosm::SurfaceVessel<float>>);
+static_assert(Vessel::relative_degree == 2);
+
+TEST_CASE("SurfaceVessel: kinetic energy rate is nu'tau - nu'D nu and C is skew-symmetric",
+          "[plants][surface_vessel]") {
+  const Vessel ship;
+  const Eigen::Matrix3d m = ship.mass_matrix();
+  // CyberShip II by hand: m11 = 23.8 + 2 = 25.8, m22 = 33.8, m23 = 23.8·0.046 = 1.0948,
+  // m33 = 1.76 + 1 = 2.76.
+  CHECK_THAT(m(0, 0), WithinRel(25.8, 1e-14));
+  CHECK_THAT(m(1, 1), WithinRel(33.8, 1e-14));
+  CHECK_THAT(m(1, 2), WithinRel(1.0948, 1e-14));
+  CHECK(m(2, 1) == m(1, 2));
+  CHECK_THAT(m(2, 2), WithinRel(2.76, 1e-14));
+  const VesselX xs[] = {VesselX(0, 0, 0, 1.0, 0.3, 0.2), VesselX(1, -2, 2.5, -0.4, 0.1, -0.6),
+                        VesselX(0, 0, -1, 0.05, -0.2, 0.4)};
+  const Tau taus[] = {Tau(2.0, 0.0, 0.0), Tau(-1.0, 1.5, 0.5), Tau(0.0, 0.0, -1.5)};
+  for (const auto& x : xs) {
+    const Eigen::Vector3d nu = x.tail<3>();
+    const Eigen::Matrix3d c = ship.coriolis_matrix(nu);
+    CHECK((c + c.transpose()).norm() == 0.0);
+    for (const auto& tau : taus) {
+      const VesselX dx = ship.derivative(0.0, x, tau);
+      const double rate = nu.dot(m * dx.tail<3>());  // d/dt ½νᵀMν
+      const double expected = nu.dot(tau) - nu.dot(ship.damping_matrix(nu) * nu);
+      CHECK_THAT(rate, WithinAbs(expected, 1e-12 * (1.0 + std::fabs(expected))));
+      // η̇ = R(ψ)ν: the earth-frame speed equals the body-frame speed.
+      CHECK_THAT(dx.head<2>().norm(), WithinRel(nu.head<2>().norm(), 1e-14));
+      CHECK(dx[2] == nu[2]);
+    }
+  }
+}
+
+TEST_CASE("SurfaceVessel: pure surge decays as the hand-written damping says and energy falls",
+          "[plants][surface_vessel]") {
+  const Vessel ship;
+  // ν = (u, 0, 0) stays pure surge: (m − X_u̇)·u̇ = (X_u + X_|u|u·|u| + X_uuu·u²)·u. At u = 1:
+  // (−0.72253 − 1.32742 − 5.86643)/25.8.
+  const VesselX dx = ship.derivative(0.0, VesselX(0, 0, 0.7, 1.0, 0, 0), Tau::Zero());
+  CHECK_THAT(dx[3], WithinRel((-0.72253 - 1.32742 - 5.86643) / 25.8, 1e-13));
+  CHECK(dx[4] == 0.0);
+  CHECK(dx[5] == 0.0);
+  CHECK_THAT(dx[0], WithinRel(std::cos(0.7), 1e-14));
+  // Unforced from a turning, drifting start (where the nonlinear damping dominates) the kinetic
+  // energy falls monotonically.
+  VesselX x(0, 0, 0, 1.0, 0.3, 0.2);
+  double e = ship.kinetic_energy(x);
+  const double e0 = e;
+  const auto rhs = [&](double t, const VesselX& s) { return ship.derivative(t, s, Tau::Zero()); };
+  bool monotone = true;
+  for (int k = 0; k < 2000; ++k) {
+    x = hosm::RK4::step(rhs, k * 1e-3, x, 1e-3);
+    const double e1 = ship.kinetic_energy(x);
+    monotone = monotone && e1 < e;
+    e = e1;
+  }
+  CHECK(monotone);
+  CHECK(e < 0.5 * e0);
+  // The finding stated in the doc comment: the identified damping is not dissipative at every
+  // small sway-yaw velocity: νᵀDν < 0 at ν = (0, 0.01, −0.01).
+  const Eigen::Vector3d nu(0, 0.01, -0.01);
+  CHECK(nu.dot(ship.damping_matrix(nu) * nu) < 0);
+}
+
+TEST_CASE("SurfaceVessel: bad parameters are rejected naming the parameter and float works",
+          "[plants][surface_vessel]") {
+  hosm::SurfaceVesselParameters<double> p;
+  p.mass = 0;
+  auto s = Vessel::check(p);
+  REQUIRE_FALSE(s.ok());
+  CHECK(std::string(s.parameter) == "mass");
+  CHECK_THROWS_AS(Vessel(p), std::invalid_argument);
+  p = {};
+  p.Y_rr = NAN;
+  CHECK(std::string(Vessel::check(p).parameter) == "Y_rr");
+  p = {};
+  p.X_udot = 30;  // m − X_u̇ < 0
+  CHECK(std::string(Vessel::check(p).parameter).starts_with("X_udot"));
+  p = {};
+  p.x_g = 1.0;  // (m − Y_v̇)(I_z − N_ṙ) = 93.3 < (m·x_g)² = 566
+  CHECK(std::string(Vessel::check(p).parameter).starts_with("N_rdot"));
+  CHECK(std::string(Vessel::check({}, VesselX(0, 0, 0, 0, NAN, 0)).parameter) == "x0");
+  const hosm::SurfaceVessel<float> shipf;
+  const VesselX x(1, -2, 2.5, -0.4, 0.1, -0.6);
+  const Tau tau(-1.0, 1.5, 0.5);
+  const VesselX dd = Vessel{}.derivative(0.0, x, tau);
+  CHECK((shipf.derivative(0.0f, x.cast<float>(), tau.cast<float>()).cast<double>() - dd).norm() <
         1e-5 * dd.norm());
 }

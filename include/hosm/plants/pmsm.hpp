@@ -20,7 +20,7 @@ namespace hosm {
 /// simulator *motulator* (Aalto University; its "2.2-kW PMSM" examples): p = 3 pole pairs,
 /// R = 3.6 Ω, L_d = 36 mH, L_q = 51 mH, ψ_f = 0.545 Wb, J = 0.015 kg·m² (rated 370 V, 4.3 A,
 /// 75 Hz, 14 N·m). That source gives no viscous friction: B = 0 here. Not checked against a
-/// measurement report of the machine itself (docs/equations.md#pmsm).
+/// measurement report of the machine itself (`docs/equations.md#pmsm`).
 template <std::floating_point S>
 struct PMSMParameters {
   int pole_pairs = 3;                 ///< p

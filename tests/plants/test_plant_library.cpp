@@ -18,6 +18,7 @@
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -133,7 +134,7 @@ TEST_CASE("TwoLinkArm: bad parameters are rejected naming the parameter and floa
   p.link1_com = 1.5;  // beyond the 1 m link
   CHECK(std::string(Arm::check(p).parameter) == "link1_com");
   p = {};
-  CHECK(std::string(Arm::check(p, ArmX(0, NAN, 0, 0)).parameter) == "x0");
+  CHECK(std::string(Arm::check(p, ArmX(0, std::numeric_limits<double>::quiet_NaN(), 0, 0)).parameter) == "x0");
   // float: the same right-hand side to float precision.
   const hosm::TwoLinkArm<float> armf;
   const ArmX x(0.3, -1.1, 2.0, -3.0);
@@ -221,7 +222,7 @@ TEST_CASE("PMSM: bad parameters are rejected naming the parameter and float work
   p = {};
   p.friction = -0.1;
   CHECK(std::string(Motor::check(p).parameter) == "friction");
-  CHECK(std::string(Motor::check({}, MotorX(0, INFINITY, 0)).parameter) == "x0");
+  CHECK(std::string(Motor::check({}, MotorX(0, std::numeric_limits<double>::infinity(), 0)).parameter) == "x0");
   const hosm::PMSM<float> motorf;
   const MotorX x(1.0, 2.0, 50.0);
   const Volts u(10.0, 200.0);
@@ -310,7 +311,7 @@ TEST_CASE("SurfaceVessel: bad parameters are rejected naming the parameter and f
   CHECK(std::string(s.parameter) == "mass");
   CHECK_THROWS_AS(Vessel(p), std::invalid_argument);
   p = {};
-  p.Y_rr = NAN;
+  p.Y_rr = std::numeric_limits<double>::quiet_NaN();
   CHECK(std::string(Vessel::check(p).parameter) == "Y_rr");
   p = {};
   p.X_udot = 30;  // m − X_u̇ < 0
@@ -318,7 +319,7 @@ TEST_CASE("SurfaceVessel: bad parameters are rejected naming the parameter and f
   p = {};
   p.x_g = 1.0;  // (m − Y_v̇)(I_z − N_ṙ) = 93.3 < (m·x_g)² = 566
   CHECK(std::string(Vessel::check(p).parameter).starts_with("N_rdot"));
-  CHECK(std::string(Vessel::check({}, VesselX(0, 0, 0, 0, NAN, 0)).parameter) == "x0");
+  CHECK(std::string(Vessel::check({}, VesselX(0, 0, 0, 0, std::numeric_limits<double>::quiet_NaN(), 0)).parameter) == "x0");
   const hosm::SurfaceVessel<float> shipf;
   const VesselX x(1, -2, 2.5, -0.4, 0.1, -0.6);
   const Tau tau(-1.0, 1.5, 0.5);

@@ -74,5 +74,6 @@
 #include "hosm/plants/double_integrator.hpp"
 #include "hosm/plants/inverted_pendulum_cart.hpp"
 #include "hosm/plants/pmsm.hpp"
+#include "hosm/plants/quadrotor.hpp"
 #include "hosm/plants/surface_vessel.hpp"
 #include "hosm/plants/two_link_arm.hpp"

@@ -1,14 +1,17 @@
 // The plant library beyond the double integrator and the cart-pendulum: TwoLinkArm
-// (plants/two_link_arm.hpp), PMSM (plants/pmsm.hpp) and SurfaceVessel (plants/surface_vessel.hpp).
+// (plants/two_link_arm.hpp), PMSM (plants/pmsm.hpp), SurfaceVessel (plants/surface_vessel.hpp)
+// and Quadrotor (plants/quadrotor.hpp).
 // One TU covers these plants to save CI compile time (every test TU is compiled twice in CI).
 // Each plant is checked against a property that a wrong coefficient breaks: the arm's M(q)
 // symmetric positive definite, Ṁ − 2C skew-symmetric along a trajectory and its energy
 // conserved without input; the PMSM's power balance and its steady state computed by hand; the
-// vessel's kinetic energy decreasing under damping alone. Bad parameters are rejected naming the
+// vessel's kinetic energy rate and its decay under damping alone; the quadrotor's hover
+// equilibrium, its drag-limited free fall in closed form and Euler's equations' invariants. Bad parameters are rejected naming the
 // parameter; float and double both model Plant.
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/plants/pmsm.hpp"
+#include "hosm/plants/quadrotor.hpp"
 #include "hosm/plants/surface_vessel.hpp"
 #include "hosm/plants/two_link_arm.hpp"
 #include "hosm/sim/rk4.hpp"
@@ -325,5 +328,88 @@ TEST_CASE("SurfaceVessel: bad parameters are rejected naming the parameter and f
   const Tau tau(-1.0, 1.5, 0.5);
   const VesselX dd = Vessel{}.derivative(0.0, x, tau);
   CHECK((shipf.derivative(0.0f, x.cast<float>(), tau.cast<float>()).cast<double>() - dd).norm() <
+        1e-5 * dd.norm());
+}
+
+// ----------------------------------------------------------------------------------------------
+// Quadrotor
+
+using Quad = hosm::Quadrotor<double>;
+using QuadX = Quad::state_type;
+using QuadU = Quad::input_type;
+static_assert(hosm::Plant<Quad>);
+static_assert(hosm::Plant<hosm::Quadrotor<float>>);
+static_assert(Quad::relative_degree == 2);
+
+TEST_CASE("Quadrotor: hover is an equilibrium and a tilt turns thrust sideways",
+          "[plants][quadrotor]") {
+  const Quad quad;
+  CHECK_THAT(quad.hover_thrust(), WithinRel(0.468 * 9.81, 1e-15));
+  QuadX x = QuadX::Zero();
+  x[0] = 1.0;
+  x[2] = 5.0;
+  x[8] = 0.7;  // any yaw
+  CHECK(quad.derivative(0.0, x, QuadU(quad.hover_thrust(), 0, 0, 0)).norm() < 1e-15);
+  // Roll φ with ψ = θ = 0: R·e3 = (0, −sin φ, cos φ), so ÿ = −T·sin φ/m, z̈ = T·cos φ/m − g.
+  QuadX tilt = QuadX::Zero();
+  tilt[6] = 0.2;
+  const QuadX dx = quad.derivative(0.0, tilt, QuadU(6.0, 0, 0, 0));
+  CHECK_THAT(dx[3], WithinAbs(0.0, 1e-15));
+  CHECK_THAT(dx[4], WithinRel(-6.0 * std::sin(0.2) / 0.468, 1e-14));
+  CHECK_THAT(dx[5], WithinRel(6.0 * std::cos(0.2) / 0.468 - 9.81, 1e-14));
+  // A yaw torque alone: ṙ = τ_ψ/I_zz.
+  CHECK_THAT(quad.derivative(0.0, QuadX::Zero(), QuadU(0, 0, 0, 0.01))[11],
+             WithinRel(0.01 / 8.801e-3, 1e-14));
+}
+
+TEST_CASE("Quadrotor: free fall against drag matches the closed form", "[plants][quadrotor]") {
+  const Quad quad;
+  // T = 0: m·ż' = −m·g − A·ż, ż(0) = 0, so ż(t) = −(m·g/A)·(1 − exp(−A·t/m)).
+  const double t = 2.0, m = 0.468, A = 0.25, g = 9.81;
+  const QuadX x = rk4_run(quad, QuadX::Zero(), QuadU::Zero(), t, 1e-3);
+  CHECK_THAT(x[5], WithinRel(-(m * g / A) * (1 - std::exp(-A * t / m)), 1e-9));
+  CHECK_THAT(x[2], WithinRel(-(m * g / A) * (t - (m / A) * (1 - std::exp(-A * t / m))), 1e-9));
+}
+
+TEST_CASE("Quadrotor: without torque the rotational energy and angular momentum are conserved",
+          "[plants][quadrotor]") {
+  hosm::QuadrotorParameters<double> p;
+  p.inertia_y = 6.5e-3;  // three distinct inertias: the full Euler equations
+  const Quad quad(p);
+  QuadX x = QuadX::Zero();
+  x[9] = 2.0;
+  x[10] = -1.0;
+  x[11] = 3.0;
+  const auto momentum = [&](const QuadX& s) {
+    return Eigen::Vector3d(p.inertia_x * s[9], p.inertia_y * s[10], p.inertia_z * s[11]).norm();
+  };
+  const double e0 = quad.rotational_energy(x), h0 = momentum(x);
+  const QuadX x1 = rk4_run(quad, x, QuadU(quad.hover_thrust(), 0, 0, 0), 1.0, 1e-4);
+  CHECK_THAT(quad.rotational_energy(x1), WithinRel(e0, 1e-9));
+  CHECK_THAT(momentum(x1), WithinRel(h0, 1e-9));
+  CHECK(std::fabs(x1[9] - 2.0) > 1e-3);  // the rates did change
+}
+
+TEST_CASE("Quadrotor: bad parameters are rejected naming the parameter and float works",
+          "[plants][quadrotor]") {
+  hosm::QuadrotorParameters<double> p;
+  p.inertia_z = -1;
+  const auto s = Quad::check(p);
+  REQUIRE_FALSE(s.ok());
+  CHECK(std::string(s.parameter) == "inertia_z");
+  CHECK(s.value == -1);
+  CHECK_THROWS_AS(Quad(p), std::invalid_argument);
+  p = {};
+  p.drag = -0.1;
+  CHECK(std::string(Quad::check(p).parameter) == "drag");
+  QuadX bad = QuadX::Zero();
+  bad[7] = std::numeric_limits<double>::infinity();
+  CHECK(std::string(Quad::check({}, bad).parameter) == "x0");
+  const hosm::Quadrotor<float> quadf;
+  QuadX x = QuadX::Zero();
+  x << 1, 2, 3, 0.5, -0.5, 0.2, 0.1, -0.2, 0.3, 1.0, -2.0, 0.5;
+  const QuadU u(5.0, 0.01, -0.02, 0.005);
+  const QuadX dd = Quad{}.derivative(0.0, x, u);
+  CHECK((quadf.derivative(0.0f, x.cast<float>(), u.cast<float>()).cast<double>() - dd).norm() <
         1e-5 * dd.norm());
 }

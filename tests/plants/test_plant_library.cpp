@@ -55,7 +55,8 @@ static_assert(Arm::relative_degree == 2);
 
 TEST_CASE("TwoLinkArm: the lumped coefficients from Slotine and Li's parameters by hand",
           "[plants][two_link_arm]") {
-  const auto& c = Arm{}.model();
+  const Arm arm;
+  const auto& c = arm.model();
   // a1 = 0.12 + 1·0.25 + 0.25 + 2·0.36 + 2·1 = 3.34, a2 = 0.25 + 0.72 = 0.97,
   // a3 = 1.2·cos 30° = 0.6·√3, a4 = 1.2·sin 30° = 0.6, g_a = (0.5 + 2)·9.81, g_b = 1.2·9.81.
   CHECK_THAT(c.a1, WithinRel(3.34, 1e-14));

@@ -127,9 +127,14 @@ class SurfaceVessel {
     const vector_type eta_dot = rotation(x[2]) * nu;
     const vector_type f = tau - coriolis_matrix(nu) * nu - damping_matrix(nu) * nu;
     const S det = m22_ * m33_ - m23_ * m23_;
-    state_type dx;
-    dx << eta_dot, f[0] / m11_, (m33_ * f[1] - m23_ * f[2]) / det,
-        (m22_ * f[2] - m23_ * f[1]) / det;
+    state_type dx;  // element by element (a comma initializer from a 3-vector trips
+                    // GCC 12's -Warray-bounds on aarch64 -O3 through Eigen's packets)
+    dx[0] = eta_dot[0];
+    dx[1] = eta_dot[1];
+    dx[2] = eta_dot[2];
+    dx[3] = f[0] / m11_;
+    dx[4] = (m33_ * f[1] - m23_ * f[2]) / det;
+    dx[5] = (m22_ * f[2] - m23_ * f[1]) / det;
     return dx;
   }
   /// The full state.

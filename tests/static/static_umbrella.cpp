@@ -64,6 +64,10 @@ static_assert(Complete<hosm::PID<double>>);                                // pi
 static_assert(Complete<hosm::DiscreteLQR<double, 2, 1>>);                 // discrete_lqr.hpp
 static_assert(Complete<hosm::DoubleIntegrator<double>>);                  // double_integrator.hpp
 static_assert(Complete<hosm::InvertedPendulumCart<double>>);              // inverted_pendulum_cart.hpp
+static_assert(Complete<hosm::TwoLinkArm<double>>);                        // two_link_arm.hpp
+static_assert(Complete<hosm::PMSM<double>>);                              // pmsm.hpp
+static_assert(Complete<hosm::SurfaceVessel<double>>);                     // surface_vessel.hpp
+static_assert(Complete<hosm::Quadrotor<double>>);                         // quadrotor.hpp
 // analysis/
 using Span = std::span<const double>;
 static_assert(std::is_same_v<decltype(hosm::analysis::accuracy_order(Span{}, Span{})), double>);

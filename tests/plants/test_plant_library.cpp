@@ -41,11 +41,22 @@ typename Plant::state_type rk4_run(const Plant& plant, typename Plant::state_typ
   return x;
 }
 
+/// The float plant's right-hand side at (x, u) against the double plant's, relative to its norm.
+template <template <class> class Plant>
+double float_relative_error(const typename Plant<double>::state_type& x,
+                            const typename Plant<double>::input_type& u) {
+  const auto dd = typename Plant<double>::state_type(Plant<double>{}.derivative(0.0, x, u));
+  const auto df = Plant<float>{}.derivative(0.0f, x.template cast<float>(), u.template cast<float>());
+  return (df.template cast<double>() - dd).norm() / dd.norm();
+}
+
 }  // namespace
 
 // ----------------------------------------------------------------------------------------------
 // TwoLinkArm
 
+template <class S>
+using TwoLinkArmOf = hosm::TwoLinkArm<S>;
 using Arm = hosm::TwoLinkArm<double>;
 using ArmX = Arm::state_type;
 using Joint = Arm::input_type;
@@ -140,12 +151,7 @@ TEST_CASE("TwoLinkArm: bad parameters are rejected naming the parameter and floa
   p = {};
   CHECK(std::string(Arm::check(p, ArmX(0, std::numeric_limits<double>::quiet_NaN(), 0, 0)).parameter) == "x0");
   // float: the same right-hand side to float precision.
-  const hosm::TwoLinkArm<float> armf;
-  const ArmX x(0.3, -1.1, 2.0, -3.0);
-  const Joint tau(5.0, -2.0);
-  const auto df = armf.derivative(0.0f, x.cast<float>(), tau.cast<float>());
-  const ArmX dd = Arm{}.derivative(0.0, x, tau);
-  CHECK((df.cast<double>() - dd).norm() < 1e-4 * dd.norm());
+  CHECK(float_relative_error<TwoLinkArmOf>(ArmX(0.3, -1.1, 2.0, -3.0), Joint(5.0, -2.0)) < 1e-4);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -159,6 +165,8 @@ struct ConstantLoad {
 };
 }  // namespace
 
+template <class S>
+using PMSMOf = hosm::PMSM<S>;
 using Motor = hosm::PMSM<double>;
 using MotorX = Motor::state_type;
 using Volts = Motor::input_type;
@@ -227,12 +235,7 @@ TEST_CASE("PMSM: bad parameters are rejected naming the parameter and float work
   p.friction = -0.1;
   CHECK(std::string(Motor::check(p).parameter) == "friction");
   CHECK(std::string(Motor::check({}, MotorX(0, std::numeric_limits<double>::infinity(), 0)).parameter) == "x0");
-  const hosm::PMSM<float> motorf;
-  const MotorX x(1.0, 2.0, 50.0);
-  const Volts u(10.0, 200.0);
-  const MotorX dd = Motor{}.derivative(0.0, x, u);
-  CHECK((motorf.derivative(0.0f, x.cast<float>(), u.cast<float>()).cast<double>() - dd).norm() <
-        1e-5 * dd.norm());
+  CHECK(float_relative_error<PMSMOf>(MotorX(1.0, 2.0, 50.0), Volts(10.0, 200.0)) < 1e-5);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -324,12 +327,8 @@ TEST_CASE("SurfaceVessel: bad parameters are rejected naming the parameter and f
   p.x_g = 1.0;  // (m − Y_v̇)(I_z − N_ṙ) = 93.3 < (m·x_g)² = 566
   CHECK(std::string(Vessel::check(p).parameter).starts_with("N_rdot"));
   CHECK(std::string(Vessel::check({}, VesselX(0, 0, 0, 0, std::numeric_limits<double>::quiet_NaN(), 0)).parameter) == "x0");
-  const hosm::SurfaceVessel<float> shipf;
-  const VesselX x(1, -2, 2.5, -0.4, 0.1, -0.6);
-  const Tau tau(-1.0, 1.5, 0.5);
-  const VesselX dd = Vessel{}.derivative(0.0, x, tau);
-  CHECK((shipf.derivative(0.0f, x.cast<float>(), tau.cast<float>()).cast<double>() - dd).norm() <
-        1e-5 * dd.norm());
+  CHECK(float_relative_error<hosm::SurfaceVessel>(VesselX(1, -2, 2.5, -0.4, 0.1, -0.6),
+                                                 Tau(-1.0, 1.5, 0.5)) < 1e-5);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -406,11 +405,7 @@ TEST_CASE("Quadrotor: bad parameters are rejected naming the parameter and float
   QuadX bad = QuadX::Zero();
   bad[7] = std::numeric_limits<double>::infinity();
   CHECK(std::string(Quad::check({}, bad).parameter) == "x0");
-  const hosm::Quadrotor<float> quadf;
   QuadX x = QuadX::Zero();
   x << 1, 2, 3, 0.5, -0.5, 0.2, 0.1, -0.2, 0.3, 1.0, -2.0, 0.5;
-  const QuadU u(5.0, 0.01, -0.02, 0.005);
-  const QuadX dd = Quad{}.derivative(0.0, x, u);
-  CHECK((quadf.derivative(0.0f, x.cast<float>(), u.cast<float>()).cast<double>() - dd).norm() <
-        1e-5 * dd.norm());
+  CHECK(float_relative_error<hosm::Quadrotor>(x, QuadU(5.0, 0.01, -0.02, 0.005)) < 1e-5);
 }

@@ -37,6 +37,15 @@ if(TARGET law_comparison)
       "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-contract"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_contract_test.cmake")
   set_tests_properties(examples_cli_contract PROPERTIES LABELS "examples" TIMEOUT 600)
+  # examples_law_comparison_double_integrator (issue 17 item 8): part 2's table, one row per
+  # law, finite, each law's max|y| over [tf/2, tf] below its bound (run_law_comparison_test.cmake).
+  add_test(NAME examples_law_comparison_double_integrator
+    COMMAND "${CMAKE_COMMAND}"
+      "-DLAW_COMPARISON=$<TARGET_FILE:law_comparison>"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/law-comparison-double-integrator"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_law_comparison_test.cmake")
+  set_tests_properties(examples_law_comparison_double_integrator PROPERTIES LABELS "examples"
+    TIMEOUT 300)
 endif()
 
 if(hosm_paper_python)

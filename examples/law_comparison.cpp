@@ -2,6 +2,7 @@
 // actuator of eq. (17), in one table.
 //
 //   law_comparison [--out DIR] [--tf SECONDS] [--T SECONDS] [--plant paper|double_integrator|both]
+//                  [--timing-updates N]
 //
 // Part 1 (--plant paper). Plant: dσ/dt = e^σ − 1 + sin t + u_act (eq. 1), σ(0) = 1, zero-order hold at T = 1e-3 s, 100
 // explicit-Euler sub-steps per sample, tf = 20 s; actuator either ideal or
@@ -14,8 +15,8 @@
 // hf = fraction of the spectral energy of u̇ = (u[k+1] − u[k])/T above 50 Hz over the second
 // half; mean|Δu̇| = mean |u̇[k+1] − u̇[k]| over the second half; reaching time = first t after
 // which |σ| ≤ 2·accuracy for good (each law's own band); ns/update = one controller
-// output + advance, best of 3 timed runs of 200 000 updates on a recorded σ trace (a quick
-// timing: it depends on the build type; use bench/ for real numbers).
+// output + advance, best of 3 timed runs of 200 000 updates (--timing-updates N) on a
+// recorded σ trace (a quick timing: it depends on the build type; use bench/ for real numbers).
 //
 // Writes DIR/law_comparison.csv (the table), DIR/law_comparison.md (the same as a Markdown
 // table) and DIR/law_comparison_traces.csv (every 10th sample of t, σ, u for the plot);
@@ -62,6 +63,7 @@ struct Options {
   S T = 1e-3;
   bool paper = true;              // part 1
   bool double_integrator = true;  // part 2
+  int timing_updates = 200000;    // per timed run of ns/update
 };
 
 struct Metrics {
@@ -124,8 +126,7 @@ S first_row(const X& u) { return u[0]; }
 
 /// ns per output + advance of a fresh controller fed a recorded trace of its input.
 template <class Controller, class Input>
-S time_updates(const Controller& prototype, const std::vector<Input>& sigma) {
-  constexpr int updates = 200000;
+S time_updates(const Controller& prototype, const std::vector<Input>& sigma, int updates) {
   S best = 1e300;
   volatile S sink = 0;
   for (int rep = 0; rep < 3; ++rep) {
@@ -214,7 +215,7 @@ struct Comparison {
                               (row.ideal.finite ? " with the actuator of eq. 17"
                                                 : " with the ideal actuator") +
                               "); nothing written"};
-    row.ns_per_update = time_updates(controller(), ideal.sigma);
+    row.ns_per_update = time_updates(controller(), ideal.sigma, o.timing_updates);
     std::printf("  %-34s acc %.2e / %.2e   hf %.3f / %.3f\n", row.name.c_str(),
                 row.ideal.accuracy, row.actuated.accuracy, row.ideal.hf, row.actuated.hf);
     traces.emplace_back(row.name, std::make_pair(std::move(ideal), std::move(act)));
@@ -231,7 +232,7 @@ struct Comparison {
     if (!row.ideal.finite)
       throw ex::DivergedError{"law '" + row.name +
                               "' diverged on the double integrator; nothing written"};
-    row.ns_per_update = time_updates(controller(), tr.state);
+    row.ns_per_update = time_updates(controller(), tr.state, o.timing_updates);
     std::printf("  %-34s max|y| %.2e   hf %.3f   IAE %.3g\n", row.name.c_str(),
                 row.ideal.accuracy, row.ideal.hf, row.ideal.standard.iae);
     di_rows.push_back(std::move(row));
@@ -239,7 +240,7 @@ struct Comparison {
 };
 
 Options parse(int argc, char** argv, bool& help) {
-  const ex::CommandLine cl(argc, argv, {"out", "tf", "T", "plant"}, {"help"});
+  const ex::CommandLine cl(argc, argv, {"out", "tf", "T", "plant", "timing-updates"}, {"help"});
   help = cl.has("help");
   Options o;
   if (const auto v = cl.last("out")) o.out = ex::parse_out_dir(*v);
@@ -250,6 +251,8 @@ Options parse(int argc, char** argv, bool& help) {
       throw ex::UsageError{"--plant must be paper, double_integrator or both, got " +
                            ex::quote_arg(*v)};
   }
+  if (const auto v = cl.last("timing-updates"))
+    o.timing_updates = ex::parse_count("timing-updates", *v, 10000000);
   if (auto v = cl.last("tf")) o.tf = ex::parse_positive("tf", *v);
   if (auto v = cl.last("T")) {
     o.T = ex::parse_positive("T", *v);
@@ -264,7 +267,7 @@ Options parse(int argc, char** argv, bool& help) {
 void print_help() {
   std::printf(
       "usage: law_comparison [--out DIR] [--tf SECONDS] [--T SECONDS]\n"
-      "                      [--plant paper|double_integrator|both]\n"
+      "                      [--plant paper|double_integrator|both] [--timing-updates N]\n"
       "Part 1 (paper): runs every control law of hosm on the paper's plant (eq. 1), without\n"
       "and with the actuator of eq. (17), and writes law_comparison.csv, law_comparison.md and\n"
       "law_comparison_traces.csv into DIR (default: law-comparison-output).\n"
@@ -274,6 +277,7 @@ void print_help() {
       "law_comparison_double_integrator.csv and .md.\n"
       "  --plant WHICH  paper, double_integrator or both (default both)\n"
       "  --tf SECONDS   run length (default 20)\n"
+      "  --timing-updates N  updates per timed run of ns/update, 1 to 1e7 (default 200000)\n"
       "  --T SECONDS    sample period, below 0.01 (default 0.001)\n"
       "Numbers are decimal literals (no hex, no '+', no spaces). A run may have at most\n"
       "1e7 samples and 2e8 plant sub-steps (100 per sample).\n"

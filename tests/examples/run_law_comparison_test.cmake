@@ -1,6 +1,7 @@
 # ctest examples_law_comparison_double_integrator: part 2 of law_comparison (issue 17 item 8).
 #   cmake -DLAW_COMPARISON=<exe> -DWORK_DIR=<dir> -P run_law_comparison_test.cmake
-# Runs `law_comparison --plant double_integrator --tf 10` (ÿ = u + 0.5·sin 2t from y = 1,
+# Runs `law_comparison --plant double_integrator --tf 10 --timing-updates 2000` (the ns/update
+# timing at its default 200 000 updates takes 27 s of a -O0 build) (ÿ = u + 0.5·sin 2t from y = 1,
 # T = 1 ms) and checks law_comparison_double_integrator.csv: the header, one row per law, every
 # number finite (settling_time may be nan only for PID and LQR, whose sinusoidal steady error
 # never enters the 2 % band), every law reached its band, and max|y| over [tf/2, tf] below
@@ -22,6 +23,7 @@ include("${CMAKE_CURRENT_LIST_DIR}/cli_checks.cmake")  # fail()
 
 execute_process(
   COMMAND "${LAW_COMPARISON}" --out "${WORK_DIR}" --plant double_integrator --tf 10
+          --timing-updates 2000
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "law_comparison --plant double_integrator failed (${rc}):\n${out}\n${err}")

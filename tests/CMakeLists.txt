@@ -121,9 +121,10 @@ file(GLOB_RECURSE hosm_test_sources CONFIGURE_DEPENDS
 list(JOIN HOSM_SPECIAL_TEST_DIRS "|" hosm_special_regex)
 list(FILTER hosm_test_sources EXCLUDE REGEX "^(${hosm_special_regex})/")
 # HOSM_TEST_EXCLUDE: test sources (paths relative to tests/, a ;-list) this build leaves out.
-# The cross-aarch64-quick preset of .ci/run uses it for controllers/test_conformance.cpp and
-# controllers/test_discrete_lqr.cpp (CI time: two of the longest compiles, 84 s of CPU for the
-# LQR test at -O3 for aarch64; both run in every x86-64 build).
+# The cross-aarch64-quick preset of .ci/run uses it for controllers/test_conformance.cpp,
+# controllers/test_discrete_lqr.cpp and sim/test_allocations.cpp (CI time: three of the longest
+# compiles, 84 s of CPU for the LQR test at -O3 for aarch64; all three run in every x86-64
+# build, the allocation test also under ASan).
 set(HOSM_TEST_EXCLUDE "" CACHE STRING "tests/ sources not to build (paths relative to tests/, ;-separated)")
 foreach(hosm_excluded IN LISTS HOSM_TEST_EXCLUDE)
   if(NOT hosm_excluded IN_LIST hosm_test_sources)

@@ -1,6 +1,9 @@
 // zero_order_hold (core/zero_order_hold.hpp): the exact ZOH discretization against closed
-// forms (a scalar system, the double integrator, the harmonic oscillator over many periods,
-// which takes the scaling-and-squaring path), and the semigroup property e^{A·2T} = (e^{A·T})².
+// forms (the double integrator, the harmonic oscillator over many periods, which takes the
+// scaling-and-squaring path), and the semigroup property e^{A·2T} = (e^{A·T})². All on 2×2
+// systems, because each size instantiates the exponential's LU again (CI compile time); the
+// scalar closed form A_d = e^{aT}, B_d = (e^{aT} − 1)·b/a is checked through DiscreteLQR's
+// scalar test (tests/controllers/test_discrete_lqr.cpp).
 
 #include "hosm/core/zero_order_hold.hpp"
 
@@ -12,17 +15,6 @@
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
-
-TEST_CASE("zero_order_hold: scalar system a = -3 b = 2", "[core][zoh]") {
-  const Eigen::Matrix<double, 1, 1> a = Eigen::Matrix<double, 1, 1>::Constant(-3.0);
-  const Eigen::Matrix<double, 1, 1> b = Eigen::Matrix<double, 1, 1>::Constant(2.0);
-  for (const double T : {1e-4, 1e-2, 0.7, 5.0}) {
-    INFO("T = " << T);
-    const auto d = hosm::zero_order_hold(a, b, T);
-    CHECK_THAT(d.a(0, 0), WithinRel(std::exp(-3.0 * T), 1e-13));
-    CHECK_THAT(d.b(0, 0), WithinRel(2.0 * std::expm1(-3.0 * T) / -3.0, 1e-13));
-  }
-}
 
 TEST_CASE("zero_order_hold: the double integrator", "[core][zoh]") {
   Eigen::Matrix2d a;
@@ -62,15 +54,15 @@ TEST_CASE("zero_order_hold: the harmonic oscillator over many periods", "[core][
 }
 
 TEST_CASE("zero_order_hold: two steps of T are one step of 2T", "[core][zoh]") {
-  Eigen::Matrix3d a;
-  a << -1.0, 2.0, 0.5, 0.3, -0.7, 1.1, -2.0, 0.4, -0.2;
-  const Eigen::Vector3d b(0.2, -1.0, 0.6);
+  Eigen::Matrix2d a;
+  a << -1.0, 2.0, 0.3, -0.7;
+  const Eigen::Vector2d b(0.2, -1.0);
   const double T = 0.37;
   const auto one = hosm::zero_order_hold(a, b, T);
   const auto two = hosm::zero_order_hold(a, b, 2.0 * T);
   // x_{k+2} = A_d²·x_k + (A_d + I)·B_d·u for u held over both.
-  const Eigen::Matrix3d a2 = one.a * one.a;
-  const Eigen::Vector3d b2 = (one.a + Eigen::Matrix3d::Identity()) * one.b;
+  const Eigen::Matrix2d a2 = one.a * one.a;
+  const Eigen::Vector2d b2 = (one.a + Eigen::Matrix2d::Identity()) * one.b;
   CHECK((two.a - a2).cwiseAbs().maxCoeff() <= 1e-13 * a2.cwiseAbs().maxCoeff());
   CHECK((two.b - b2).cwiseAbs().maxCoeff() <= 1e-13 * b2.cwiseAbs().maxCoeff());
 }

@@ -122,9 +122,10 @@ list(JOIN HOSM_SPECIAL_TEST_DIRS "|" hosm_special_regex)
 list(FILTER hosm_test_sources EXCLUDE REGEX "^(${hosm_special_regex})/")
 # HOSM_TEST_EXCLUDE: test sources (paths relative to tests/, a ;-list) this build leaves out.
 # The cross-aarch64-quick preset of .ci/run uses it for controllers/test_conformance.cpp,
-# controllers/test_discrete_lqr.cpp and sim/test_allocations.cpp (CI time: three of the longest
-# compiles, 84 s of CPU for the LQR test at -O3 for aarch64; all three run in every x86-64
-# build, the allocation test also under ASan).
+# controllers/test_discrete_lqr.cpp, sim/test_allocations.cpp and the tests of analysis/ and
+# design/ (CI time; README "ARM targets"). The first three are among the longest compiles
+# (84 s of CPU for the LQR test at -O3 for aarch64). All of them run in every x86-64 build,
+# the allocation test also under ASan.
 set(HOSM_TEST_EXCLUDE "" CACHE STRING "tests/ sources not to build (paths relative to tests/, ;-separated)")
 foreach(hosm_excluded IN LISTS HOSM_TEST_EXCLUDE)
   if(NOT hosm_excluded IN_LIST hosm_test_sources)

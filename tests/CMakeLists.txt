@@ -61,6 +61,31 @@ endfunction()
 
 set(HOSM_TESTS_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# HOSM_TEST_PCH: the Catch2 and Eigen headers that most tests include are compiled once, into
+# a precompiled header that every test reuses (target hosm_test_pch). It exists for CI time:
+# measured on the 2-core CI machine type, per test TU at -O0 it saves 1.2 s of CPU on a small
+# test and 3.5 s on a typical law test (the headers alone take 3.5 s to parse). A test that
+# must see a macro before Eigen or Catch2 does (test_allocations: EIGEN_RUNTIME_NO_MALLOC), or
+# that has its own optimization level (test_paper_accuracy_asymptotic: -O2 in Debug, which the
+# precompiled header does not match; -Winvalid-pch makes such a mismatch an error), is listed in
+# HOSM_TEST_NO_PCH. Every test still includes what it uses: the asan presets build
+# without the PCH, so a missing #include fails there.
+option(HOSM_TEST_PCH "Precompile the Catch2 and Eigen headers once for all tests" ON)
+set(HOSM_TEST_NO_PCH "sim/test_allocations.cpp;paper/test_accuracy_asymptotic.cpp")
+if(HOSM_TEST_PCH)
+  add_library(hosm_test_pch OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/support/precompiled_headers.cpp")
+  target_link_libraries(hosm_test_pch PRIVATE hosm_experiments Catch2::Catch2WithMain)
+  target_include_directories(hosm_test_pch PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  hosm_target_warnings(hosm_test_pch)
+  target_precompile_headers(hosm_test_pch PRIVATE
+    <catch2/catch_test_macros.hpp>
+    <catch2/catch_template_test_macros.hpp>
+    <catch2/matchers/catch_matchers_exception.hpp>
+    <catch2/matchers/catch_matchers_floating_point.hpp>
+    <catch2/matchers/catch_matchers_string.hpp>
+    <Eigen/Core>)
+endif()
+
 # hosm_add_test(<source>)
 #
 # One Catch2 test executable from one .cpp (path absolute or relative to the
@@ -81,6 +106,13 @@ function(hosm_add_test source)
   # Shared test helpers: #include "support/approx.hpp" from any test.
   target_include_directories("${name}" PRIVATE "${HOSM_TESTS_SOURCE_DIR}")
   hosm_target_warnings("${name}")
+  cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE
+    OUTPUT_VARIABLE abs_source)
+  cmake_path(RELATIVE_PATH abs_source BASE_DIRECTORY "${HOSM_TESTS_SOURCE_DIR}"
+    OUTPUT_VARIABLE rel_source)
+  if(HOSM_TEST_PCH AND NOT rel_source IN_LIST HOSM_TEST_NO_PCH)
+    target_precompile_headers("${name}" REUSE_FROM hosm_test_pch)
+  endif()
 
   # One label (Catch.cmake cannot pass a list through PROPERTIES): the
   # directory below tests/ ("controllers", "sim_detail"), or "unit" at the top.

@@ -13,7 +13,7 @@
 #include "hosm/actuators/lag_cascade.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
 
@@ -108,12 +108,12 @@ auto* as_paper_run(benchmark::internal::Benchmark* b) {
 }
 
 [[maybe_unused]] const bool registered = [] {
-  as_paper_run(benchmark::RegisterBenchmark("paper_loop/smooth/euler", smooth<hosm::Euler>));
+  as_paper_run(benchmark::RegisterBenchmark("paper_loop/smooth/euler", smooth<hosm::ExplicitEuler>));
   as_paper_run(benchmark::RegisterBenchmark("paper_loop_handwritten/smooth/euler",
                                             smooth_euler_handwritten));
   as_paper_run(benchmark::RegisterBenchmark("paper_loop/smooth/rk4", smooth<hosm::RK4>));
   as_paper_run(benchmark::RegisterBenchmark("paper_loop/super_twisting_actuator/euler",
-                                            super_twisting_actuator<hosm::Euler>));
+                                            super_twisting_actuator<hosm::ExplicitEuler>));
   as_paper_run(benchmark::RegisterBenchmark("paper_loop/super_twisting_actuator/rk4",
                                             super_twisting_actuator<hosm::RK4>));
   as_paper_run(benchmark::RegisterBenchmark("floor/paper_loop/euler", euler_floor));

@@ -27,7 +27,7 @@
 #include "hosm/controllers/stability.hpp"
 #include "hosm/paper/accuracy_chain.hpp"
 #include "hosm/paper/scenarios.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <chrono>
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
   return ex::run_main(program, argc, argv, parse, print_help, [](const Options& o) {
     ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
     warn_stability();
-    int status = o.rk4 ? run<hosm::RK4>(o, staged) : run<hosm::Euler>(o, staged);
+    int status = o.rk4 ? run<hosm::RK4>(o, staged) : run<hosm::ExplicitEuler>(o, staged);
     if (status == 0 && o.asymptotic) status = run_asymptotic(o, staged);
     if (status == 0) staged.commit();  // every file appears in --out at once, or none
     return status;

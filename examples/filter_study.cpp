@@ -30,7 +30,7 @@
 #include "hosm/paper/accuracy_chain.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/paper/scenarios.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <array>
@@ -127,11 +127,11 @@ Row study(std::string name, MakeLaw make, MakeLaw18 make18, const std::vector<S>
   }
   r.order = hosm::analysis::accuracy_order(r.periods, r.sigma);
   hp::RunSettings<S> p = hp::paper_settings(hp::Scenario::smooth);
-  r.paper_T = hp::measure(hp::detail::record_run<hosm::Euler>(
+  r.paper_T = hp::measure(hp::detail::record_run<hosm::ExplicitEuler>(
       hp::Scenario::smooth, p, hosm::SampledController(make(), p.sample_period),
       hosm::IdealActuator<S>{}));
   hp::RunSettings<S> q = hp::paper_settings(hp::Scenario::smooth_actuator);
-  r.actuator = hp::measure(hp::detail::record_run<hosm::Euler>(
+  r.actuator = hp::measure(hp::detail::record_run<hosm::ExplicitEuler>(
       hp::Scenario::smooth_actuator, q, hosm::SampledController(make18(), q.sample_period),
       hosm::SecondOrderLag<S>{}));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

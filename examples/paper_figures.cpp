@@ -17,7 +17,7 @@
 #include "hosm/controllers/stability.hpp"
 #include "hosm/sim/loop_settings.hpp"
 #include "hosm/paper/scenarios.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <algorithm>
@@ -249,6 +249,6 @@ int main(int argc, char** argv) {
   return ex::run_main(program, argc, argv, parse, print_help, [](const Options& o) {
     validate(o);
     warn_stability(o);
-    return o.rk4 ? run<hosm::RK4>(o) : run<hosm::Euler>(o);
+    return o.rk4 ? run<hosm::RK4>(o) : run<hosm::ExplicitEuler>(o);
   });
 }

@@ -8,6 +8,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/no_state.hpp"
@@ -16,7 +17,6 @@
 #include "hosm/core/zero_order_hold.hpp"
 
 #include "hosm/sim/csv_recorder.hpp"
-#include "hosm/sim/euler.hpp"
 #include "hosm/sim/joint_state.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"

@@ -25,7 +25,7 @@
 #include "hosm/paper/batch.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/paper/scenarios.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <nanobind/nanobind.h>
@@ -198,7 +198,7 @@ nb::dict paper_run(const std::string& scenario, double T, int substeps, std::opt
   {
     nb::gil_scoped_release release;
     r = finish(rk4 ? hp::run_scenario<hosm::RK4>(s, settings)
-                   : hp::run_scenario<hosm::Euler>(s, settings),
+                   : hp::run_scenario<hosm::ExplicitEuler>(s, settings),
                true);
   }
   return to_dict(std::move(*r));
@@ -237,7 +237,7 @@ Array2 simulate_designed_batch(std::span<const double> values, std::size_t rows,
   {
     nb::gil_scoped_release release;
     if (rk4) hdf::run_batch<hosm::RK4>(values, substeps, out, threads);
-    else hdf::run_batch<hosm::Euler>(values, substeps, out, threads);
+    else hdf::run_batch<hosm::ExplicitEuler>(values, substeps, out, threads);
   }
   constexpr std::size_t n = hdf::batch_metric_names.size();
   std::vector<double> flat;
@@ -259,7 +259,7 @@ Array2 simulate_batch(const std::string& scenario, const AnyArray& table, int su
   {
     nb::gil_scoped_release release;
     if (rk4) hp::run_batch<hosm::RK4>(s, values, substeps, out, threads);
-    else hp::run_batch<hosm::Euler>(s, values, substeps, out, threads);
+    else hp::run_batch<hosm::ExplicitEuler>(s, values, substeps, out, threads);
   }
   std::vector<double> flat;
   flat.reserve(rows * 4);
@@ -546,7 +546,7 @@ nb::object simulate_with(const PyController<Law>& c, nb::handle plant, nb::handl
   const auto with_plant = [&](const auto& p) -> nb::object {
     const auto with_actuator = [&](const auto& a) -> nb::object {
       if (rk4) return to_dict(record<hosm::RK4>(p, c.controller, a, substeps, tf));
-      return to_dict(record<hosm::Euler>(p, c.controller, a, substeps, tf));
+      return to_dict(record<hosm::ExplicitEuler>(p, c.controller, a, substeps, tf));
     };
     if (actuator.is_none()) return with_actuator(hosm::IdealActuator<double>{});
     if (nb::isinstance<Lag>(actuator)) return with_actuator(nb::cast<const Lag&>(actuator));

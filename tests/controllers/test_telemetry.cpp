@@ -98,7 +98,7 @@ TEMPLATE_TEST_CASE("make_loop<RK4>(plant, controller, actuator, substeps) is the
   spelled.run(S(0.5));
   CHECK(same_bits(easy.plant_state(), spelled.plant_state()));
   auto ideal = hosm::make_loop(Plant{S(1)}, hosm::paper::eq19<S>(T), 10);
-  STATIC_REQUIRE(std::same_as<typename decltype(ideal)::integrator_type, hosm::Euler>);
+  STATIC_REQUIRE(std::same_as<typename decltype(ideal)::integrator_type, hosm::ExplicitEuler>);
   ideal.run(S(0.1));
   CHECK(ideal.sample_index() == 100);
 }

@@ -25,13 +25,13 @@
 
 namespace {
 
-using hosm::ExplicitEulerSampling;
+using hosm::ExplicitEuler;
 using hosm::HomogeneousDiscrete;
 using hosm::LevantDifferentiator;
 using hosm::test::close_to;
 
 static_assert(hosm::Filter<LevantDifferentiator<double, 2>>);
-static_assert(hosm::Filter<LevantDifferentiator<float, 5, ExplicitEulerSampling>>);
+static_assert(hosm::Filter<LevantDifferentiator<float, 5, ExplicitEuler>>);
 static_assert(hosm::DerivativeEstimator<LevantDifferentiator<double, 1>>);
 static_assert(hosm::DerivativeEstimator<LevantDifferentiator<Eigen::Vector3d, 3>>);
 
@@ -238,7 +238,7 @@ TEMPLATE_TEST_CASE("LevantDifferentiator: one step equals the closed form (n = 2
   REQUIRE_THAT(hdd.derivative(2), close_to(z[2] + T * v2, tol, tol));
   REQUIRE(hdd.output() == hdd.derivative(0));
 
-  LevantDifferentiator<S, 2, ExplicitEulerSampling> euler(L);
+  LevantDifferentiator<S, 2, ExplicitEuler> euler(L);
   euler.set_derivatives(z);
   euler.advance(f, T);
   REQUIRE_THAT(euler.derivative(0), close_to(z[0] + T * v0, tol, tol));
@@ -263,7 +263,7 @@ TEST_CASE("LevantDifferentiator: the homogeneous discrete form is exact on polyn
   const std::array<double, 3> exact0{1.0, 1.0, -1.0};
   const double T = 1.0 / 64;
   LevantDifferentiator<double, 2, HomogeneousDiscrete> hdd(1.0);
-  LevantDifferentiator<double, 2, ExplicitEulerSampling> euler(1.0);
+  LevantDifferentiator<double, 2, ExplicitEuler> euler(1.0);
   hdd.set_derivatives(exact0);
   euler.set_derivatives(exact0);
   double hdd_err = 0, euler_err = 0;
@@ -300,14 +300,14 @@ TEST_CASE("LevantDifferentiator (homogeneous discrete): without noise the error 
 TEST_CASE("LevantDifferentiator (plain Euler): same as the homogeneous form for n = 1, loses "
           "the T^(n-i+1) order of the derivatives for n >= 2",
           "[differentiators][levant][accuracy]") {
-  const auto e1 = steady_errors<1, ExplicitEulerSampling>(0.005, 0.0);
+  const auto e1 = steady_errors<1, ExplicitEuler>(0.005, 0.0);
   const auto t1 = steady_errors<1, HomogeneousDiscrete>(0.005, 0.0);
   REQUIRE(e1 == t1);  // no Taylor terms for n = 1: bit-for-bit the same algorithm
-  const auto s3 = period_slopes<3, ExplicitEulerSampling>(kPeriods);
+  const auto s3 = period_slopes<3, ExplicitEuler>(kPeriods);
   CAPTURE(s3[0], s3[1], s3[2], s3[3]);
   REQUIRE(s3[1] < 1.5);  // the homogeneous form gives 3
   REQUIRE(s3[2] < 1.5);  // the homogeneous form gives 2
-  const auto s5 = period_slopes<5, ExplicitEulerSampling>(kPeriods);
+  const auto s5 = period_slopes<5, ExplicitEuler>(kPeriods);
   CAPTURE(s5[1], s5[2]);
   REQUIRE(s5[1] < 1.5);  // the homogeneous form gives 5
 }

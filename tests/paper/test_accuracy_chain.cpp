@@ -17,7 +17,7 @@
 #include "hosm/paper/accuracy_chain.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
 
@@ -105,7 +105,7 @@ struct ReplayedResidual {
 [[nodiscard]] std::vector<S> replay(const std::vector<S>& eps, S T, S tf) {
   using P = hosm::SlidingVariablePlant<S, ReplayedResidual>;
   auto c = pi_loop_controller(T);
-  hosm::SampledDataLoop<P, decltype(c), hosm::IdealActuator<S>, hosm::Euler> loop(
+  hosm::SampledDataLoop<P, decltype(c), hosm::IdealActuator<S>, hosm::ExplicitEuler> loop(
       P(1.0, ReplayedResidual{&eps, T}), c, 1);
   std::vector<S> sigma;
   loop.run(tf, [&](const auto& s) { sigma.push_back(s.sigma); });

@@ -6,7 +6,7 @@
 
 #include "hosm/paper/batch.hpp"
 
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <catch2/catch_test_macros.hpp>

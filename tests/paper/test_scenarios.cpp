@@ -9,7 +9,7 @@
 #include "hosm/paper/scenarios.hpp"
 
 #include "../support/approx.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -254,8 +254,8 @@ TEST_CASE("float scenarios run and agree with double", "[paper][scenarios]") {
   rd.tf = 2.0;
   for (const hp::Scenario s : hp::paper_scenarios) {
     INFO(hp::info(s).name);
-    const auto tf = hp::run_scenario<hosm::Euler, float>(s, rf);
-    const auto td = hp::run_scenario<hosm::Euler, double>(s, rd);
+    const auto tf = hp::run_scenario<hosm::ExplicitEuler, float>(s, rf);
+    const auto td = hp::run_scenario<hosm::ExplicitEuler, double>(s, rd);
     REQUIRE(tf.size() == 2000);
     const auto mf = hp::measure(tf);
     const auto md = hp::measure(td);
@@ -267,7 +267,7 @@ TEST_CASE("float scenarios run and agree with double", "[paper][scenarios]") {
 }
 
 TEST_CASE("paper claims hold with Euler (the paper's integrator)", "[paper][scenarios][claims]") {
-  check_paper_claims<hosm::Euler>();
+  check_paper_claims<hosm::ExplicitEuler>();
 }
 
 TEST_CASE("paper claims hold with RK4", "[paper][scenarios][claims]") {
@@ -276,7 +276,7 @@ TEST_CASE("paper claims hold with RK4", "[paper][scenarios][claims]") {
 
 TEST_CASE("accuracy order with Euler, paper's range: smooth ~3, super-twisting >= 1.8, first order <= 1.3",
           "[paper][scenarios][accuracy]") {
-  check_accuracy_order<hosm::Euler>();
+  check_accuracy_order<hosm::ExplicitEuler>();
 }
 
 TEST_CASE("accuracy order with RK4, paper's range: smooth ~3, super-twisting >= 1.8, first order <= 1.3",

@@ -4,7 +4,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/plants/double_integrator.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 
 #include <Eigen/Core>
@@ -45,7 +45,7 @@ TEMPLATE_TEST_CASE("DoubleIntegrator: RK4 under a held input is the exact ZOH st
   X exact = plant.initial_state();
   for (int k = 0; k < 20; ++k) {
     rk4 = hosm::RK4::step(rhs, S(k) * T, rk4, T);
-    euler = hosm::Euler::step(rhs, S(k) * T, euler, T);
+    euler = hosm::ExplicitEuler::step(rhs, S(k) * T, euler, T);
     exact = hosm::DoubleIntegrator<S>::exact_zoh_step(exact, u, T);
   }
   // After t = 2: y = 1 − 2t + 3t²/2 = 3, ẏ = −2 + 3t = 4.

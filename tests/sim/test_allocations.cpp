@@ -44,7 +44,7 @@ inline void eigen_assertion_failed(const char* expression) noexcept {
 #include "hosm/plants/inverted_pendulum_cart.hpp"
 #include "hosm/plants/overhead_crane.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
 #include "hosm/sim/sensor.hpp"
@@ -288,14 +288,14 @@ TEMPLATE_TEST_CASE("a sampled-data loop step allocates nothing", "[allocations]"
   using S = hosm::scalar_of<V>;
   const S T = S(1e-3);
   SECTION("eq. 14, ideal actuator, Euler") {
-    check_loop_steps(make_loop<V>(hosm::paper::eq14<V>(T), hosm::IdealActuator<V>{}, hosm::Euler{}));
+    check_loop_steps(make_loop<V>(hosm::paper::eq14<V>(T), hosm::IdealActuator<V>{}, hosm::ExplicitEuler{}));
   }
   SECTION("eq. 14, ideal actuator, RK4") {
     check_loop_steps(make_loop<V>(hosm::paper::eq14<V>(T), hosm::IdealActuator<V>{}, hosm::RK4{}));
   }
   SECTION("eq. 18, eq. 17 actuator, Euler") {
     check_loop_steps(
-        make_loop<V>(hosm::paper::eq18<V>(T), hosm::SecondOrderLag<V>{}, hosm::Euler{}));
+        make_loop<V>(hosm::paper::eq18<V>(T), hosm::SecondOrderLag<V>{}, hosm::ExplicitEuler{}));
   }
   SECTION("eq. 19, eq. 17 actuator, RK4") {
     check_loop_steps(make_loop<V>(hosm::paper::eq19<V>(T), hosm::SecondOrderLag<V>{}, hosm::RK4{}));
@@ -360,7 +360,7 @@ TEMPLATE_TEST_CASE("a loop step through a sensor chain allocates nothing", "[all
   using Sensor = std::remove_const_t<decltype(sensor)>;
   using Ctrl = decltype(hosm::paper::eq14<V>(S(1e-3)));
   check_loop_steps(hosm::SampledDataLoop<hosm::SlidingVariablePlant<V>, Ctrl, hosm::IdealActuator<V>,
-                                         hosm::Euler, Sensor>(
+                                         hosm::ExplicitEuler, Sensor>(
       hosm::SlidingVariablePlant<V>(hosm::constant_signal<V>(S(1))), hosm::paper::eq14<V>(S(1e-3)),
       hosm::IdealActuator<V>{}, 100, sensor));
 }

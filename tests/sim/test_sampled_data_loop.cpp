@@ -7,7 +7,7 @@
 #include <hosm/paper/laws.hpp>
 #include <hosm/plants/linear_plant.hpp>
 #include <hosm/plants/sliding_variable_plant.hpp>
-#include <hosm/sim/euler.hpp>
+#include <hosm/core/explicit_euler.hpp>
 #include <hosm/sim/rk4.hpp>
 #include <hosm/sim/sampled_data_loop.hpp>
 
@@ -113,7 +113,7 @@ static_assert(hosm::Plant<RecordingPlant<hosm::LinearPlant<double>>>);
 template <class Integ>
 inline constexpr int stages_of = 0;
 template <>
-inline constexpr int stages_of<hosm::Euler> = 1;
+inline constexpr int stages_of<hosm::ExplicitEuler> = 1;
 template <>
 inline constexpr int stages_of<hosm::RK4> = 4;
 
@@ -158,8 +158,8 @@ TEST_CASE("RK4 sub-steps reproduce the exact zero-order-hold recursion",
 }
 
 TEST_CASE("Euler sub-steps reproduce the ZOH recursion to O(tau)", "[sim][sampled_data_loop]") {
-  const double e100 = zoh_relative_error<hosm::Euler>(100, 1000);
-  const double e200 = zoh_relative_error<hosm::Euler>(200, 1000);
+  const double e100 = zoh_relative_error<hosm::ExplicitEuler>(100, 1000);
+  const double e200 = zoh_relative_error<hosm::ExplicitEuler>(200, 1000);
   INFO("N = 100: " << e100 << ", N = 200: " << e200);
   // τ = T/N = 1e-4 with |a| = 0.5 over 10 s: a relative error of order τ, halving with τ.
   CHECK(e100 <= 1e-3);
@@ -168,7 +168,7 @@ TEST_CASE("Euler sub-steps reproduce the ZOH recursion to O(tau)", "[sim][sample
 }
 
 TEMPLATE_TEST_CASE("sub-steps, sample times and the held input are honoured",
-                   "[sim][sampled_data_loop]", hosm::Euler, hosm::RK4) {
+                   "[sim][sampled_data_loop]", hosm::ExplicitEuler, hosm::RK4) {
   using Integ = TestType;
   constexpr int stages = stages_of<Integ>;
   const int N = 7;

@@ -7,7 +7,7 @@
 #include <hosm/plants/linear_plant.hpp>
 #include <hosm/plants/sliding_variable_plant.hpp>
 #include <hosm/sim/sampled_data_loop.hpp>
-#include <hosm/sim/euler.hpp>
+#include <hosm/core/explicit_euler.hpp>
 #include <hosm/sim/sensor.hpp>
 
 #include <catch2/catch_template_test_macros.hpp>
@@ -52,7 +52,7 @@ template <class Sn = hosm::IdealSensor>
 std::vector<double> eq14_trace(Sn sensor = Sn{}) {
   using Loop = hosm::SampledDataLoop<hosm::SlidingVariablePlant<double>,
                                      decltype(hosm::paper::eq14<double>(1e-3)),
-                                     hosm::IdealActuator<double>, hosm::Euler, Sn>;
+                                     hosm::IdealActuator<double>, hosm::ExplicitEuler, Sn>;
   Loop loop(hosm::SlidingVariablePlant<double>(1.0), hosm::paper::eq14<double>(1e-3),
             hosm::IdealActuator<double>{}, 100, sensor);
   std::vector<double> tr;
@@ -97,7 +97,7 @@ TEST_CASE("the default sensor is ideal and leaves the loop bit for bit unchanged
     REQUIRE(bits(u) == bits(defaulted[3 * k + 1]));
     c.commit(result, u);
     for (int j = 0; j < 100; ++j)
-      x = hosm::Euler::step([&](double tt, double xx) { return plant.derivative(tt, xx, u); },
+      x = hosm::ExplicitEuler::step([&](double tt, double xx) { return plant.derivative(tt, xx, u); },
                             1e-3 * (static_cast<double>(k) + static_cast<double>(j) / 100.0), x,
                             1e-3 / 100.0);
   }
@@ -293,7 +293,7 @@ TEST_CASE("a loop with a sensor is built by try_make and rejects bad sub-steps",
   using C = decltype(hosm::paper::eq14<double>(1e-3));
   using Sn = hosm::SensorChain<hosm::Quantizer<double>, hosm::SampleDelay<double, 2>>;
   using Loop = hosm::SampledDataLoop<hosm::SlidingVariablePlant<double>, C,
-                                     hosm::IdealActuator<double>, hosm::Euler, Sn>;
+                                     hosm::IdealActuator<double>, hosm::ExplicitEuler, Sn>;
   const Sn sensor(hosm::Quantizer<double>(1e-6), hosm::SampleDelay<double, 2>{});
   const auto good = hosm::try_make<Loop>(hosm::SlidingVariablePlant<double>(1.0),
                                          hosm::paper::eq14<double>(1e-3),

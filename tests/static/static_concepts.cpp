@@ -433,9 +433,9 @@ static_assert(!hosm::Controller<ControllerWithIntIndex>);
 // ---------------------------------------------------------------------------------------------
 // Integrator
 // ---------------------------------------------------------------------------------------------
-static_assert(hosm::Integrator<hosm::Euler>);
+static_assert(hosm::Integrator<hosm::ExplicitEuler>);
 static_assert(hosm::Integrator<hosm::RK4>);
-static_assert(hosm::Euler::order == 1);
+static_assert(hosm::ExplicitEuler::order == 1);
 static_assert(hosm::RK4::order == 4);
 
 struct GoodIntegrator {
@@ -575,19 +575,19 @@ concept LoopComposes = requires { typename hosm::SampledDataLoop<P, C, A, I>; };
 
 using LinearController = hosm::SampledController<hosm::Linear<double>>;
 static_assert(LoopComposes<hosm::SlidingVariablePlant<double>, LinearController,
-                           hosm::IdealActuator<double>, hosm::Euler>);
+                           hosm::IdealActuator<double>, hosm::ExplicitEuler>);
 static_assert(LoopComposes<hosm::SlidingVariablePlant<V3>, hosm::SampledController<hosm::Linear<V3>>,
                            hosm::SecondOrderLag<V3>, hosm::RK4>);
 static_assert(LoopComposes<GoodPlant, GoodController, GoodActuator, GoodIntegrator>);
 // Scalar types of plant and controller differ.
 static_assert(!LoopComposes<hosm::SlidingVariablePlant<float>, LinearController,
-                            hosm::IdealActuator<double>, hosm::Euler>);
+                            hosm::IdealActuator<double>, hosm::ExplicitEuler>);
 // Channel counts differ.
 static_assert(!LoopComposes<hosm::SlidingVariablePlant<V3>, LinearController,
-                            hosm::IdealActuator<double>, hosm::Euler>);
+                            hosm::IdealActuator<double>, hosm::ExplicitEuler>);
 // The actuator does not take the controller's signal.
 static_assert(!LoopComposes<hosm::SlidingVariablePlant<double>, LinearController,
-                            hosm::IdealActuator<float>, hosm::Euler>);
+                            hosm::IdealActuator<float>, hosm::ExplicitEuler>);
 // Not an integrator.
 static_assert(!LoopComposes<hosm::SlidingVariablePlant<double>, LinearController,
                             hosm::IdealActuator<double>, IntegratorWithoutOrder>);

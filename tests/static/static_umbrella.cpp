@@ -24,9 +24,9 @@ static_assert(Complete<hosm::IntegralClamp<double>>);                      // in
 static_assert(hosm::sign(-2.0) == -1.0);                                   // math.hpp
 static_assert(Complete<hosm::Sample<double>>);                             // sample.hpp
 static_assert(Complete<hosm::NoState>);                                    // no_state.hpp
+static_assert(Complete<hosm::ExplicitEuler>);                              // explicit_euler.hpp
 static_assert(Complete<hosm::DiscreteLinearSystem<2, 1>>);                 // zero_order_hold.hpp
 // sim/
-static_assert(Complete<hosm::Euler>);                                      // euler.hpp
 static_assert(Complete<hosm::RK4>);                                        // rk4.hpp
 static_assert(Complete<hosm::JointState<double, hosm::NoState>>);          // joint_state.hpp
 static_assert(Complete<hosm::IdealSensor>);                                // sensor.hpp

@@ -313,7 +313,7 @@ Band run_double_integrator(Surface surface, S rho1 = S(3), S rho0 = S(4)) {
   auto law = hosm::Linear<S>(S(10)) + hosm::SuperTwisting<S>(rho1, rho0);
   auto controller = hosm::sampled(hosm::surface_feedback(surface, law), T);
   hosm::DoubleIntegrator<S, Push> plant(X(S(1), S(0)), Push{});
-  auto loop = hosm::make_loop<hosm::Euler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
+  auto loop = hosm::make_loop<hosm::ExplicitEuler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
                                            10);
   Band b;
   b.e0 = double(std::abs(plant.initial_state()[0]));
@@ -493,7 +493,7 @@ TEST_CASE("sliding surfaces: the closed-loop hot path allocates nothing", "[surf
   auto controller =
       hosm::sampled(hosm::surface_feedback(PIDSurface<S>(S(6), S(8), S(2)), law), T);
   hosm::DoubleIntegrator<S, Push> plant(X(S(1), S(0)), Push{});
-  auto loop = hosm::make_loop<hosm::Euler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
+  auto loop = hosm::make_loop<hosm::ExplicitEuler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{},
                                            10);
   auto vector_feedback =
       IntegralSlidingCase<Eigen::Vector3d>::make(IntegralSlidingCase<Eigen::Vector3d>::gains());
@@ -601,7 +601,7 @@ GlobalRun run_global(S c, S beta, bool nominal = false) {
   if (nominal) surface.set_state({S(0), S(0), true});
   auto controller = hosm::sampled(hosm::surface_feedback(surface, law), T);
   hosm::DoubleIntegrator<S, Push> plant(X(S(1), S(0)), Push{});
-  auto loop = hosm::make_loop<hosm::Euler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{}, 10);
+  auto loop = hosm::make_loop<hosm::ExplicitEuler>(plant, controller, hosm::StateFeedbackInput<S, 2, 1>{}, 10);
   GlobalRun r;
   loop.run(S(10), [&](const auto& s) {
     const hosm::Sample<X> sample{s.index, s.time, s.sigma, T};

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Discretization policies of the discontinuous laws, chosen at compile time:
-/// `FirstOrderSMC<V, ImplicitEuler>`, `DiscreteSuperTwisting<V, ImplicitEuler>`.
+/// `FirstOrderSMC<V, ImplicitEuler>`, `DiscreteSuperTwisting<V, ImplicitEuler>`. The default,
+/// `ExplicitEuler`, is the one explicit-Euler tag of core/explicit_euler.hpp.
 ///
 /// A sampled sliding-mode law that evaluates sign(σ_k) explicitly (forward Euler) chatters at
 /// the sampling rate ("digital chattering"): the control jumps by its full gain from sample to
@@ -31,22 +32,13 @@
 ///     It needs `advance` to see the control really applied (the SampledController protocol).
 /// Equations: `docs/equations.md#implicit-euler`, `docs/equations.md#one-step-disturbance-estimate`.
 
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 
 #include <concepts>
 
 namespace hosm {
-
-/// Forward (explicit) Euler: u_k from σ_k, states advanced with σ_k. The default everywhere.
-struct ExplicitEuler {
-  /// Evaluates the law at σ_k (no per-sample solve).
-  static constexpr bool implicit = false;
-  /// No disturbance estimate.
-  static constexpr bool estimates_disturbance = false;
-  /// The policy's name in CSV files and tables.
-  static constexpr const char* name = "explicit_euler";
-};
 
 /// Backward (implicit) Euler on the nominal model σ̃_{k+1} = σ_k + T·u_k (f unknown, taken 0):
 /// the set-valued sign of σ̃_{k+1} solved exactly each sample (Acary & Brogliato 2010).

@@ -25,7 +25,7 @@
 
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/design/controllers.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
 
 #include <algorithm>
@@ -160,7 +160,7 @@ struct Run {
 
 /// Runs the designed eq. (14)-structure controller (make_smooth_controller for c.bounds) on
 /// case c for `run_tf` seconds with `n_substeps` sub-steps of `Integ` per sample.
-template <class Integ = Euler>
+template <class Integ = ExplicitEuler>
 [[nodiscard]] Run run_smooth(const Case& c, double run_tf = default_tf,
                              int n_substeps = default_substeps) {
   SampledDataLoop<Plant, SampledController<SmoothLaw<double>>, IdealActuator<double>, Integ>

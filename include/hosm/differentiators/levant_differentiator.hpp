@@ -21,7 +21,7 @@
 /// all right-hand sides at t_k. The Taylor terms make the discrete differentiator homogeneous, so
 /// its accuracy is |z_i − f^{(i)}| ≤ μ_i·L·T^{n−i+1} without noise and ≤ μ_i·L^{i/(n+1)}·
 /// ε^{(n−i+1)/(n+1)} with noise |η| ≤ ε (Levant 2003; Livne & Levant 2014). Plain
-/// Euler (`ExplicitEulerSampling`) drops the Taylor sum; it is the same for n = 1 and loses the
+/// Euler (`ExplicitEuler`) drops the Taylor sum; it is the same for n = 1 and loses the
 /// T^{n−i+1} asymptotics for n ≥ 2 (tests/differentiators/test_levant_differentiator.cpp
 /// measures both).
 ///
@@ -45,6 +45,7 @@
 
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/convergence.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
 
@@ -62,14 +63,6 @@ struct HomogeneousDiscrete {
   static constexpr bool taylor_terms = true;
   /// The policy's name in CSV files and tables.
   static constexpr const char* name = "homogeneous_discrete";
-};
-
-/// Sampling policy: plain explicit Euler at the sample period, z_{k+1} = z_k + T·ż(t_k).
-struct ExplicitEulerSampling {
-  /// No Taylor terms.
-  static constexpr bool taylor_terms = false;
-  /// The policy's name in CSV files and tables.
-  static constexpr const char* name = "explicit_euler";
 };
 
 /// The standard gains λ_0 … λ_N of the non-recursive differentiator of order N (Levant 2018;
@@ -109,7 +102,7 @@ concept DerivativeEstimator =
     };
 
 /// Levant's robust exact differentiator of order N (estimates f, f′, …, f^{(N)}), channel by
-/// channel, sampled by `Sampling` (HomogeneousDiscrete or ExplicitEulerSampling); see the file
+/// channel, sampled by `Sampling` (HomogeneousDiscrete or ExplicitEuler); see the file
 /// comment for the equations and sources.
 ///
 /// Protocol (like a Filter): `derivative(i)` / `derivatives()` / `output()` (= z_0) read the prior

@@ -9,6 +9,7 @@
 /// `docs/equations.md#extended-state-observer`, `docs/equations.md#high-gain-observer`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hurwitz.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
 #include "hosm/core/zero_order_hold.hpp"
@@ -51,29 +52,6 @@ template <int N>
   m.b(N - 1, 1) = 1.0;
   m.c(0, N) = 1.0;
   return m;
-}
-
-/// True when s^M + α_1·s^(M−1) + … + α_M has every root in the open left half-plane
-/// (Routh–Hurwitz: the first column of the Routh array is positive).
-template <std::size_t M>
-[[nodiscard]] bool monic_hurwitz(const std::array<double, M>& alpha) noexcept {
-  constexpr std::size_t W = M / 2 + 1;
-  std::array<double, W> r0{};
-  std::array<double, W> r1{};
-  for (std::size_t j = 0; j < W; ++j) {
-    const std::size_t even = 2 * j;
-    const std::size_t odd = 2 * j + 1;
-    r0[j] = even == 0 ? 1.0 : (even <= M ? alpha[even - 1] : 0.0);
-    r1[j] = odd <= M ? alpha[odd - 1] : 0.0;
-  }
-  for (std::size_t k = 0; k < M; ++k) {
-    if (!(r1[0] > 0.0 && std::isfinite(r1[0]))) return false;
-    std::array<double, W> r2{};
-    for (std::size_t j = 0; j + 1 < W; ++j) r2[j] = r0[j + 1] - r0[0] * r1[j + 1] / r1[0];
-    r0 = r1;
-    r1 = r2;
-  }
-  return true;
 }
 
 /// Binomial coefficient C(n, k) as a double (exact for the small n used here).
@@ -183,7 +161,7 @@ struct HighGainParametrization : detail::ChainObserverShape<N> {
         a[i] = static_cast<double>(alpha[i]);
       }
       return config::first_error(
-          config::require(detail::monic_hurwitz(a), name, "alpha", a[N],
+          config::require(is_hurwitz(a), name, "alpha", a[N],
                           "the coefficients of a Hurwitz polynomial s^(N+1) + alpha_1 s^N + ... "
                           "(value: the last alpha)"),
           config::positive(name, "epsilon", epsilon));

@@ -8,7 +8,7 @@
 #include "hosm/actuators/ideal.hpp"
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/joint_state.hpp"
 #include "hosm/sim/loop_settings.hpp"
 #include "hosm/sim/sensor.hpp"
@@ -77,7 +77,7 @@ struct NoRecording {
 /// controller sees σ_k = sensor.measure(t_k, plant.output(t_k, x(t_k))), once per sample. The
 /// default IdealSensor passes y_k through unchanged.
 template <Plant P, Controller C, Actuator A = IdealActuator<typename C::signal_type>,
-          class Integ = Euler, class Sn = IdealSensor>
+          class Integ = ExplicitEuler, class Sn = IdealSensor>
   requires Integrator<Integ> && Sensor<Sn, typename P::output_type, typename C::scalar_type> &&
            std::same_as<typename P::output_type, typename C::signal_type> &&
            std::same_as<typename A::input_type, typename C::signal_type> &&
@@ -252,7 +252,7 @@ class SampledDataLoop {
 /// `make_loop<Integ>(plant, controller, actuator, substeps)`: the loop with every other
 /// template argument deduced, e.g. `hosm::make_loop<hosm::RK4>(plant, controller,
 /// hosm::SecondOrderLag<double>{}, 100)`. Precondition: substeps ≥ 1.
-template <class Integ = Euler, Plant P, Controller C, Actuator A>
+template <class Integ = ExplicitEuler, Plant P, Controller C, Actuator A>
   requires Integrator<Integ>
 [[nodiscard]] SampledDataLoop<P, C, A, Integ> make_loop(P plant, C controller, A actuator,
                                                         int substeps) {
@@ -262,7 +262,7 @@ template <class Integ = Euler, Plant P, Controller C, Actuator A>
 
 /// `make_loop<Integ>(plant, controller, actuator, substeps, sensor)`: the same with a sensor
 /// between the plant's output and the controller (sim/sensor.hpp).
-template <class Integ = Euler, Plant P, Controller C, Actuator A, class Sn>
+template <class Integ = ExplicitEuler, Plant P, Controller C, Actuator A, class Sn>
   requires Integrator<Integ> && Sensor<Sn, typename P::output_type, typename C::scalar_type>
 [[nodiscard]] SampledDataLoop<P, C, A, Integ, Sn> make_loop(P plant, C controller, A actuator,
                                                             int substeps, Sn sensor) {
@@ -271,7 +271,7 @@ template <class Integ = Euler, Plant P, Controller C, Actuator A, class Sn>
 }
 
 /// `make_loop<Integ>(plant, controller, substeps)`: the same with the ideal actuator.
-template <class Integ = Euler, Plant P, Controller C>
+template <class Integ = ExplicitEuler, Plant P, Controller C>
   requires Integrator<Integ>
 [[nodiscard]] SampledDataLoop<P, C, IdealActuator<typename C::signal_type>, Integ> make_loop(
     P plant, C controller, int substeps) {

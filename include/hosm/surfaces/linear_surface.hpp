@@ -17,6 +17,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hurwitz.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/tuning.hpp"
@@ -74,25 +75,16 @@ class LinearSurface {
       if (!s.ok()) return s;
     }
     if constexpr (n >= 3) {
-      // Routh array of a_0 s^n + a_1 s^(n−1) + … + a_n, a_0 = 1, a_k = c_{n−k}.
-      constexpr int w = n / 2 + 2;
-      std::array<std::array<double, w>, n + 1> row{};
-      for (int k = 0; k <= n; ++k) {
-        const double a = k == 0 ? 1.0 : static_cast<double>(c[at(n - k)]);
-        row[at(k % 2)][at(k / 2)] = a;
-      }
-      for (int i = 2; i <= n; ++i) {
-        for (int j = 0; j + 1 < w; ++j) {
-          row[at(i)][at(j)] = (row[at(i - 1)][0] * row[at(i - 2)][at(j + 1)] -
-                               row[at(i - 2)][0] * row[at(i - 1)][at(j + 1)]) /
-                              row[at(i - 1)][0];
-        }
-        if (!(row[at(i)][0] > 0.0)) {
-          return {"LinearSurface", detail::surface_coefficient_names[n - i],
-                  static_cast<double>(c[at(n - i)]),
-                  "such that s^(r-1) + c_(r-2)*s^(r-2) + ... + c_0 is Hurwitz (Routh first "
-                  "column not positive at this power of s)"};
-        }
+      // s^n + a_1 s^(n−1) + … + a_n with a_k = c_{n−k}; rows 0 and 1 hold 1 and the c_j
+      // checked above, so a failing row i ≥ 2 (the row of s^(n−i)) names c_{n−i}.
+      std::array<double, n> a{};
+      for (int k = 1; k <= n; ++k) a[at(k - 1)] = static_cast<double>(c[at(n - k)]);
+      const int i = routh_failing_row(a);
+      if (i != 0) {
+        return {"LinearSurface", detail::surface_coefficient_names[n - i],
+                static_cast<double>(c[at(n - i)]),
+                "such that s^(r-1) + c_(r-2)*s^(r-2) + ... + c_0 is Hurwitz (Routh first "
+                "column not positive at this power of s)"};
       }
     }
     return config::ok;

@@ -119,7 +119,7 @@ struct BatchMetrics {
 /// and returns zeros.
 /// @throws std::invalid_argument naming the column (case_of, check_loop_timing,
 ///         check_loop_horizon).
-template <class Integ = Euler>
+template <class Integ = ExplicitEuler>
 [[nodiscard]] BatchMetrics run_batch_row(std::span<const double> values, int substeps,
                                          bool dry = false) {
   double run_tf = default_tf;
@@ -159,7 +159,7 @@ inline void check_batch(std::span<const double> table, int substeps) {
 /// (0: hardware_concurrency); `out` does not depend on `threads`. Every row is checked
 /// (check_batch) before any is run.
 /// @throws std::invalid_argument as check_batch, or for an `out` of the wrong size.
-template <class Integ = Euler>
+template <class Integ = ExplicitEuler>
 void run_batch(std::span<const double> table, int substeps, std::span<BatchMetrics> out,
                unsigned threads = 0) {
   const std::size_t width = batch_columns.size();

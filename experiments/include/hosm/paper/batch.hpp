@@ -375,7 +375,7 @@ void for_each_row(std::size_t rows, unsigned threads, RunRow run_row) {
 /// builds (and so checks) the components and returns zeros.
 /// @throws std::invalid_argument naming the parameter if the row is not a valid
 ///         configuration; a run whose σ leaves the finite numbers gives NaN measures instead.
-template <class Integ = Euler>
+template <class Integ = ExplicitEuler>
 [[nodiscard]] BatchMetrics run_batch_row(Scenario id, std::span<const double> values,
                                          int substeps, bool dry = false) {
   if (id == Scenario::smooth_no_filter || id == Scenario::smooth_levant_filter)
@@ -459,7 +459,7 @@ inline void check_batch(Scenario id, std::span<const double> table, int substeps
 /// independent and each is run by one thread, so `out` does not depend on `threads`.
 /// Every row is checked (check_batch) before any is run.
 /// @throws std::invalid_argument as check_batch, or for an `out` of the wrong size.
-template <class Integ = Euler>
+template <class Integ = ExplicitEuler>
 void run_batch(Scenario id, std::span<const double> table, int substeps,
                std::span<BatchMetrics> out, unsigned threads = 0) {
   const std::size_t width = batch_layout(id).names.size();

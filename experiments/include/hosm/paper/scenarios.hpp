@@ -23,7 +23,7 @@
 #include "hosm/core/config_error.hpp"
 #include "hosm/paper/laws.hpp"
 #include "hosm/plants/sliding_variable_plant.hpp"
-#include "hosm/sim/euler.hpp"
+#include "hosm/core/explicit_euler.hpp"
 #include "hosm/sim/rk4.hpp"
 #include "hosm/sim/sampled_data_loop.hpp"
 
@@ -281,7 +281,7 @@ template <class Integ, std::floating_point S, class C, class A>
 /// paper, or RK4): plant (1) with f = e^σ − 1 + sin t and σ(0) = settings.sigma0, the law at
 /// sample period T behind a zero-order hold, and the actuator (17) where the scenario has it.
 /// @throws std::invalid_argument if settings.check() fails.
-template <class Integ = Euler, std::floating_point S = double>
+template <class Integ = ExplicitEuler, std::floating_point S = double>
 [[nodiscard]] ScenarioTrace<S> run_scenario(Scenario id, const RunSettings<S>& settings) {
   enforce(settings.check());
   const S T = settings.sample_period;
@@ -307,7 +307,7 @@ template <class Integ = Euler, std::floating_point S = double>
 }
 
 /// run_scenario with the paper's settings for `id`.
-template <class Integ = Euler, std::floating_point S = double>
+template <class Integ = ExplicitEuler, std::floating_point S = double>
 [[nodiscard]] ScenarioTrace<S> run_scenario(Scenario id) {
   return run_scenario<Integ, S>(id, paper_settings<S>(id));
 }
@@ -343,7 +343,7 @@ struct AccuracySweep {
 /// sub-steps and, if given, run length `tf`) and fits the accuracy order.
 /// @throws std::invalid_argument on bad periods (fewer than 2, non-positive, all equal) or
 ///         settings (see RunSettings::check).
-template <class Integ = Euler, std::floating_point S = double>
+template <class Integ = ExplicitEuler, std::floating_point S = double>
 [[nodiscard]] AccuracySweep<S> accuracy_sweep(Scenario id, std::span<const S> periods,
                                               int substeps = 100,
                                               std::optional<S> tf = std::nullopt) {
@@ -365,7 +365,7 @@ template <class Integ = Euler, std::floating_point S = double>
 
 /// accuracy_sweep over accuracy_sweep_periods (the paper's sweep: τ = T/100, paper's tf
 /// unless `tf` is given).
-template <class Integ = Euler, std::floating_point S = double>
+template <class Integ = ExplicitEuler, std::floating_point S = double>
 [[nodiscard]] AccuracySweep<S> accuracy_sweep(Scenario id, int substeps = 100,
                                               std::optional<S> tf = std::nullopt) {
   std::array<S, accuracy_sweep_periods.size()> periods{};

@@ -1,7 +1,9 @@
-// Tests of include/hosm/sim/euler.hpp: the explicit Euler sub-step (paper, Section VII).
+// Tests of include/hosm/core/explicit_euler.hpp: the explicit Euler tag, as the plant sub-step
+// (paper, Section VII) and as the flags of its two other roles (a law's discretization, the
+// differentiator's sampling; their numerics are tested with those components).
 
 #include <hosm/core/concepts.hpp>
-#include <hosm/sim/euler.hpp>
+#include <hosm/core/explicit_euler.hpp>
 #include <hosm/sim/joint_state.hpp>
 
 #include "../support/approx.hpp"
@@ -34,20 +36,27 @@ template <class S>
 double error_at_one(int n, S x0) {
   const S h = S(1) / static_cast<S>(n);
   S x = x0;
-  for (int k = 0; k < n; ++k) x = hosm::Euler::step(Forced{}, static_cast<S>(k) * h, x, h);
+  for (int k = 0; k < n; ++k) x = hosm::ExplicitEuler::step(Forced{}, static_cast<S>(k) * h, x, h);
   return std::fabs(static_cast<double>(x) - Forced::exact(1.0, static_cast<double>(x0)));
 }
 
 }  // namespace
 
-TEST_CASE("Euler models Integrator and reports order 1", "[sim][euler]") {
-  STATIC_REQUIRE(hosm::Integrator<hosm::Euler>);
-  STATIC_REQUIRE(hosm::Euler::order == 1);
-  CHECK(std::strcmp(hosm::Euler::name, "euler") == 0);
+TEST_CASE("ExplicitEuler models Integrator and reports order 1", "[core][explicit_euler]") {
+  STATIC_REQUIRE(hosm::Integrator<hosm::ExplicitEuler>);
+  STATIC_REQUIRE(hosm::ExplicitEuler::order == 1);
+  CHECK(std::strcmp(hosm::ExplicitEuler::name, "euler") == 0);
+}
+
+TEST_CASE("ExplicitEuler as a discretization solves nothing and as a sampling adds no Taylor terms",
+          "[core][explicit_euler]") {
+  STATIC_REQUIRE_FALSE(hosm::ExplicitEuler::implicit);
+  STATIC_REQUIRE_FALSE(hosm::ExplicitEuler::estimates_disturbance);
+  STATIC_REQUIRE_FALSE(hosm::ExplicitEuler::taylor_terms);
 }
 
 TEMPLATE_TEST_CASE("one Euler step is x + h·rhs(t, x), with one evaluation at (t, x)",
-                   "[sim][euler]", float, double) {
+                   "[core][explicit_euler]", float, double) {
   using S = TestType;
   int calls = 0;
   S seen_t = S(-1);
@@ -61,14 +70,14 @@ TEMPLATE_TEST_CASE("one Euler step is x + h·rhs(t, x), with one evaluation at (
   const S t = S(0.75);
   const S x = S(1.5);
   const S h = S(0.125);
-  const S next = hosm::Euler::step(rhs, t, x, h);
+  const S next = hosm::ExplicitEuler::step(rhs, t, x, h);
   CHECK(calls == 1);
   CHECK(seen_t == t);
   CHECK(seen_x == x);
   CHECK(next == x + h * (S(3) * x - t));
 }
 
-TEMPLATE_TEST_CASE("Euler converges with order 1: the error halves with h", "[sim][euler]",
+TEMPLATE_TEST_CASE("Euler converges with order 1: the error halves with h", "[core][explicit_euler]",
                    float, double) {
   using S = TestType;
   // Float: h ≥ 1/400, so that the truncation error (≈ 0.1·h) dwarfs round-off (≈ N·ε).
@@ -83,7 +92,7 @@ TEMPLATE_TEST_CASE("Euler converges with order 1: the error halves with h", "[si
   }
 }
 
-TEST_CASE("Euler's error constant matches the local truncation bound", "[sim][euler]") {
+TEST_CASE("Euler's error constant matches the local truncation bound", "[core][explicit_euler]") {
   // Global error ≈ C·h with C = ½∫_0^1 e^{−(1−s)}·|x''(s)| ds ≤ ½·max|x''|; here the error at
   // N = 1000 must be below that bound times h.
   const int n = 1000;
@@ -98,7 +107,7 @@ TEST_CASE("Euler's error constant matches the local truncation bound", "[sim][eu
   CHECK(e <= 0.5 * max_xdd / n);
 }
 
-TEST_CASE("Euler steps every channel of a vector state like a scalar", "[sim][euler]") {
+TEST_CASE("Euler steps every channel of a vector state like a scalar", "[core][explicit_euler]") {
   const Eigen::Vector3d x0(1.0, -0.5, 2.0);
   const double h = 1.0 / 64.0;
   Eigen::Vector3d x = x0;
@@ -108,8 +117,8 @@ TEST_CASE("Euler steps every channel of a vector state like a scalar", "[sim][eu
   };
   for (int k = 0; k < 64; ++k) {
     const double t = k * h;
-    x = hosm::Euler::step(vrhs, t, x, h);
-    for (double& s : xs) s = hosm::Euler::step(Forced{}, t, s, h);
+    x = hosm::ExplicitEuler::step(vrhs, t, x, h);
+    for (double& s : xs) s = hosm::ExplicitEuler::step(Forced{}, t, s, h);
   }
   for (int i = 0; i < 3; ++i) {
     CHECK_THAT(x[i], close_to(xs[i], 1e-15));
@@ -117,20 +126,20 @@ TEST_CASE("Euler steps every channel of a vector state like a scalar", "[sim][eu
   }
 }
 
-TEST_CASE("Euler steps a joint plant–actuator state component-wise", "[sim][euler]") {
+TEST_CASE("Euler steps a joint plant–actuator state component-wise", "[core][explicit_euler]") {
   using J = hosm::JointState<double, Eigen::Vector2d>;
   const auto rhs = [](double, const J& x) {
     return J{-x.plant, Eigen::Vector2d(2.0 * x.actuator)};
   };
   const J x{4.0, Eigen::Vector2d(1.0, -1.0)};
-  const J next = hosm::Euler::step(rhs, 0.0, x, 0.25);
+  const J next = hosm::ExplicitEuler::step(rhs, 0.0, x, 0.25);
   CHECK(next.plant == 4.0 - 0.25 * 4.0);
   CHECK(next.actuator == Eigen::Vector2d(1.5, -1.5));
 }
 
-TEST_CASE("Euler is exact when the solution is linear in t", "[sim][euler]") {
+TEST_CASE("Euler is exact when the solution is linear in t", "[core][explicit_euler]") {
   const auto constant_rate = [](double, double) { return -2.5; };
   double x = 1.0;
-  for (int k = 0; k < 8; ++k) x = hosm::Euler::step(constant_rate, k * 0.125, x, 0.125);
+  for (int k = 0; k < 8; ++k) x = hosm::ExplicitEuler::step(constant_rate, k * 0.125, x, 0.125);
   CHECK(x == 1.0 - 2.5);
 }

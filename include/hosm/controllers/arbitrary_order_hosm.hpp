@@ -233,6 +233,12 @@ class ArbitraryOrderHOSM {
 ///   the public MATLAB toolbox bucleator/Singular-LQ (SSLQ.m, function QuasiC, rows r = 2, 3, 4),
 ///   has the same three sets (it lists r = 5: 0.4, 1, 1.8, 4 and r = 6 as "tested", without a
 ///   source, not adopted here).
+/// Also read (#17, peer-parity pass): OpenSMC 2.0.0 (`opensmc/controllers/hosmc.py`), whose
+/// default β = (1, 2, …, r − 1) its own docstring calls heuristic (so no check of r = 4), whose
+/// quasi-continuous recursion equals `QuasiContinuousForm` term by term, and whose nested
+/// N_{i,r} has the outer power 1/q instead of Levant's (r − i)/q (not homogeneous for r ≥ 3; not
+/// adopted). Levant's Automatica 41 (2005) and 2019 chapter texts, which list the controllers,
+/// were reachable only by their first page, so no printed β could be compared.
 /// Checked here by simulation only; r = 5 has no default (`docs/equations.md#nested-hosm`,
 /// `docs/equations.md#quasi-continuous-hosm`).
 template <int R>

@@ -437,6 +437,16 @@ struct GlobalSlidingCase : FeedbackCase<V, hosm::GlobalSlidingSurface<V>> {
   static constexpr const char* bad_parameter = "beta";
 };
 
+template <class V>
+struct PredefinedTimeCase : FeedbackCase<V, hosm::PredefinedTimeSurface<V>> {
+  using S = hosm::scalar_of<V>;
+  using Gains = typename FeedbackCase<V, hosm::PredefinedTimeSurface<V>>::Gains;
+  static Gains gains() { return {{S(1.05), S(1.4)}, {S(2), S(0.5)}}; }
+  static Gains other_gains() { return {{S(1.05), S(1.4)}, {S(1), S(0.75)}}; }
+  static Gains bad_gains() { return {{S(1.05), S(1.4)}, {S(2), S(1.5)}}; }
+  static constexpr const char* bad_parameter = "p";
+};
+
 }  // namespace
 
 namespace conf = hosm::test::conformance;
@@ -446,7 +456,8 @@ namespace conf = hosm::test::conformance;
 // not: the Vector3d test above covers it for the surfaces).
 TEMPLATE_PRODUCT_TEST_CASE("conformance: SurfaceFeedback on each surface", "[surfaces][conformance]",
                            (TerminalCase, NonsingularTerminalCase, FastTerminalCase,
-                            IntegralSlidingCase, PIDSurfaceCase, GlobalSlidingCase),
+                            IntegralSlidingCase, PIDSurfaceCase, GlobalSlidingCase,
+                            PredefinedTimeCase),
                            (float, double)) {
   conf::check_api<TestType>();
   conf::check_gains_validation<TestType>();
@@ -645,4 +656,155 @@ TEST_CASE("closed loop: the global surface has no reaching phase on the double i
   // integral surface above.
   CHECK(fast.max_abs_sigma < 3e-5);  // 6.09e-6
   CHECK(fast.max_abs_e < 2.5e-6);    // 4.62e-7
+}
+
+// --- PredefinedTimeSurface: σ = ė + (1/(p·T_c))·exp(|e|^p)·sig(e)^(1−p) -----------------------
+
+TEMPLATE_TEST_CASE("predefined-time surface: sigma and the settling time at chosen points",
+                   "[surfaces][predefined]", float, double) {
+  using S = TestType;
+  using hosm::PredefinedTimeSurface;
+  // T_c = 2, p = ½: at e = 4, |e|^p = 2 and sig(4)^½ = 2, so Φ = e²·2/(½·2) = 2e² = 14.7781.
+  const PredefinedTimeSurface<S> half(S(2), S(0.5));
+  const S phi4 = S(2) * std::exp(S(2));
+  CHECK(near(half.sigma(S(4), S(-1)), phi4 - S(1), phi4));
+  CHECK(near(half.sigma(S(-4), S(0)), -phi4, phi4));
+  // At e = 0 (and a subnormal e, flushed) σ = ė; near 0, Φ ≈ (1/(p·T_c))·|e|^(1−p) (continuous).
+  CHECK(half.sigma(S(0), S(0.25)) == S(0.25));
+  CHECK(half.sigma(std::numeric_limits<S>::denorm_min(), S(0.25)) == S(0.25));
+  CHECK(near(half.sigma(S(1e-6), S(0)), S(1e-3) * std::exp(S(1e-3)), S(1e-3)));
+  // p = 1: Φ = exp(|e|)·sign(e)/T_c, a jump of 2/T_c at e = 0.
+  const PredefinedTimeSurface<S> one(S(0.5), S(1));
+  CHECK(near(one.sigma(S(-1), S(0.25)), S(0.25) - S(2) * std::exp(S(1)), S(6)));
+  CHECK(near(one.sigma(S(1e-6), S(0)), S(2) * std::exp(S(1e-6)), S(2)));
+  // p = ¼ through pow: e = 16, |e|^p = 2, |e|^(1−p) = 8: Φ = e²·8/(¼·1) = 32e².
+  const PredefinedTimeSurface<S> quarter(S(1), S(0.25));
+  const S phi16 = S(32) * std::exp(S(2));
+  CHECK(near(quarter.sigma(S(16), S(3)), phi16 + S(3), phi16, S(16)));
+  // T(e_0) = T_c·(1 − exp(−|e_0|^p)): 2·(1 − e^(−2)) = 1.72933 at e_0 = ±4, 0 at e_0 = 0, < T_c.
+  CHECK(near(half.settling_time(S(4)), S(2) * (S(1) - std::exp(S(-2))), S(2)));
+  CHECK(half.settling_time(S(-4)) == half.settling_time(S(4)));
+  CHECK(half.settling_time(S(0)) == S(0));
+  CHECK(half.settling_time(S(100)) < S(2));  // 2·(1 − e^(−10))
+  CHECK(one.settling_time(S(3)) < S(0.5));
+  // Vector channels are the scalar surfaces bit for bit.
+  using V = Eigen::Matrix<S, 3, 1>;
+  const PredefinedTimeSurface<V> vec(S(2), S(0.5));
+  const V e(S(4), S(-0.3), std::numeric_limits<S>::denorm_min());
+  const V edot(S(-1), S(2), S(0.5));
+  const V sv = vec.sigma(e, edot);
+  const V tv = vec.settling_time(e);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(same_bits(sv[i], half.sigma(e[i], edot[i])));
+    CHECK(same_bits(tv[i], half.settling_time(e[i])));
+  }
+}
+
+TEST_CASE("predefined-time surface: bad gains are rejected naming the parameter and its value",
+          "[surfaces][predefined][config]") {
+  using hosm::PredefinedTimeSurface;
+  REQUIRE_THROWS_WITH((PredefinedTimeSurface<double>(0.0, 0.5)),
+                      ContainsSubstring("PredefinedTimeSurface: parameter 'tc'") &&
+                          ContainsSubstring("got 0"));
+  REQUIRE_THROWS_WITH((PredefinedTimeSurface<float>(1.0f, 1.5f)),
+                      ContainsSubstring("parameter 'p'") && ContainsSubstring("(0, 1]") &&
+                          ContainsSubstring("1.5"));
+  CHECK(std::string(PredefinedTimeSurface<double>::check(-2.0, 0.5).parameter) == "tc");
+  CHECK(std::string(PredefinedTimeSurface<double>::check(std::nan(""), 0.5).parameter) == "tc");
+  CHECK(std::string(PredefinedTimeSurface<double>::check(1.0, 0.0).parameter) == "p");
+  CHECK(std::string(PredefinedTimeSurface<double>::check(1.0, std::nan("")).parameter) == "p");
+  CHECK(PredefinedTimeSurface<double>::check(1.0, 1.0).ok());
+  CHECK(std::string(hosm::try_make<PredefinedTimeSurface<double>>(1.0, -0.5).error().parameter) ==
+        "p");
+  PredefinedTimeSurface<double> pts(2.0, 0.5);
+  CHECK_FALSE(pts.set_gains({2.0, 2.0}).ok());
+  CHECK(pts.gains() == PredefinedTimeSurface<double>::Gains{2.0, 0.5});
+  REQUIRE(pts.set_gains({1.0, 1.0}).ok());
+  CHECK(std::abs(pts.sigma(1.0, 0.0) - std::exp(1.0)) < 1e-12);
+}
+
+namespace {
+
+struct Reach {
+  double hit = -1;     // the first t_k with |e_k| <= tol (−1: never)
+  double max_after = 0;  // max |e_k| from the hit to 1.5·T_c
+};
+
+/// The motion on σ = 0 as a sampled loop: ė = v with v held over each period T (so e_{k+1} =
+/// e_k + T·v_k exactly), v_k the rate that puts σ_k = 0, v_k = −Φ(e_k) = −σ(e_k, 0).
+template <class S>
+Reach reach(const hosm::PredefinedTimeSurface<S>& surface, S e0, S T, S tol) {
+  const S tc = surface.gains().tc;
+  const long n = long(S(1.5) * tc / T);
+  Reach r;
+  S e = e0;
+  for (long k = 0; k <= n; ++k) {
+    if (r.hit < 0 && std::abs(e) <= tol) r.hit = double(S(k) * T);
+    if (r.hit >= 0) r.max_after = std::max(r.max_after, double(std::abs(e)));
+    e += T * -surface.sigma(e, S(0));
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("predefined-time surface: on sigma = 0 e reaches 0 before T_c from every initial condition",
+          "[surfaces][predefined][loop]") {
+  // T = 10 µs; |e| <= 1e-6 counts as reached for p < 1 (the sampled loop's band near 0 is about
+  // (T/(p·T_c))^(1/p), 4e-10 for p = ½), 2·T/T_c for p = 1 (there Φ(0+) = 1/T_c: the loop
+  // chatters by T·Φ). The hit must come before T_c, and at the closed form T_c·(1 − exp(−|e_0|^p))
+  // to within 1e-3·T_c (figures in the comments, x86-64 g++ 12 -O0). The sampled loop needs
+  // T·Φ(e_0) < 2·|e_0| (else the first step overshoots further than e_0): the initial
+  // conditions are chosen inside that range. |e| = tol is itself reached at the closed form
+  // T_c·(exp(−tol^p) − exp(−|e_0|^p)) (from exp(−|e|^p) growing at the rate 1/T_c), which is what
+  // the hit is compared with; the gap tol → 0 takes T_c·(1 − exp(−tol^p)) more, still < T_c.
+  const double T = 1e-5;
+  struct Case {
+    double tc, p;
+    std::vector<double> e0;
+  };
+  const Case cases[] = {{1.0, 0.5, {1e-3, 0.5, 3.0, 20.0, -60.0}},
+                        {2.0, 0.25, {-1e-2, 1.0, 50.0, 1e4}},
+                        {0.5, 1.0, {0.1, -1.0, 5.0}}};
+  double worst_gap = 0;  // max |hit − T(e_0)| / T_c
+  double worst_hit = 0;  // max hit / T_c
+  for (const Case& c : cases) {
+    const hosm::PredefinedTimeSurface<double> surface(c.tc, c.p);
+    const double tol = c.p < 1.0 ? 1e-6 : 2.0 * T / c.tc;
+    for (const double e0 : c.e0) {
+      const Reach r = reach(surface, e0, T, tol);
+      const double predicted =
+          c.tc * (std::exp(-std::pow(tol, c.p)) - std::exp(-std::pow(std::abs(e0), c.p)));
+      CAPTURE(c.tc, c.p, e0, r.hit, predicted, r.max_after);
+      REQUIRE(r.hit >= 0);
+      CHECK(r.hit < c.tc);
+      CHECK(surface.settling_time(e0) < c.tc);
+      CHECK(std::abs(r.hit - predicted) < 1e-3 * c.tc);  // worst 7.8e-5·T_c
+      CHECK(r.max_after <= tol);
+      worst_gap = std::max(worst_gap, std::abs(r.hit - predicted) / c.tc);
+      worst_hit = std::max(worst_hit, r.hit / c.tc);
+    }
+  }
+  CAPTURE(worst_gap, worst_hit);
+  CHECK(worst_hit < 1.0);  // 0.99849 (T_c = 1, p = ½, e_0 = −60: T(e_0) = 1 − e^(−7.75))
+  // float: the same property at one point (T_c = 1, p = ½, e_0 = 3, tol = 1e-5: |e| = tol at
+  // exp(−√1e-5) − exp(−√3) = 0.8199).
+  const Reach rf = reach(hosm::PredefinedTimeSurface<float>(1.0f, 0.5f), 3.0f, 1e-5f, 1e-5f);
+  CAPTURE(rf.hit);
+  CHECK(rf.hit > 0.0);
+  CHECK(rf.hit < 1.0);
+  CHECK(std::abs(rf.hit - (std::exp(-std::sqrt(1e-5)) - std::exp(-std::sqrt(3.0)))) < 1e-3);
+}
+
+TEST_CASE("closed loop: the predefined-time surface drives the double integrator to e = 0",
+          "[surfaces][predefined][loop]") {
+  // The law of the other surfaces' closed-loop test (−10·σ + super-twisting ρ1 = 3, ρ0 = 4),
+  // e(0) = 1, band over t ∈ [8, 10] s (figures in the comments, x86-64 g++ 12 -O0).
+  const Band pts = run_double_integrator<double>(hosm::PredefinedTimeSurface<double>(2.0, 0.5));
+  CAPTURE(pts.max_abs_e, pts.max_abs_edot, pts.max_abs_sigma);
+  CHECK(pts.e0 == 1.0);
+  // Like the terminal surfaces, σ̇ carries Φ'(e)·ė, unbounded at e = 0 for p < 1: σ's band is
+  // wider than on the linear-type surfaces, e's still small.
+  CHECK(pts.max_abs_sigma < 1e-2);   // 1.73e-3
+  CHECK(pts.max_abs_e < 1.25e-5);    // 2.46e-6
 }

@@ -11,6 +11,7 @@
 /// | `IntegralSlidingSurface`     | ė + c·e + k_i·∫e dt                 | Slotine & Li 1991, §7.1.1 |
 /// | `PIDSurface`                 | k_p·e + k_i·∫e dt + k_d·ė           | Eker 2006 |
 /// | `GlobalSlidingSurface`       | ė + c·e − (ė_0 + c·e_0)·exp(−β·(t − t_0)) | time-varying surface, no reaching phase (class comment) |
+/// | `PredefinedTimeSurface`      | ė + (1/(p·T_c))·exp(\|e\|^p)·sig(e)^(1−p) | Sánchez-Torres et al. 2018 (class comment) |
 ///
 /// Every surface is a class template on the signal V (float, double or a fixed-size Eigen
 /// column vector, one independent channel per row) with `sigma(e, ė)`, `advance(e, T)` and
@@ -692,6 +693,105 @@ class GlobalSlidingSurface {
  private:
   Gains g_;
   State x_{};
+};
+
+/// The gains of `PredefinedTimeSurface`: T_c, p.
+template <std::floating_point S>
+struct PredefinedTimeSurfaceGains {
+  /// T_c > 0 [s], the predefined time: on σ = 0, e reaches 0 before T_c from every e(0).
+  S tc;
+  /// p ∈ (0, 1], the exponent.
+  S p;
+  /// T_c finite and > 0, p in (0, 1].
+  [[nodiscard]] ConfigStatus check() const noexcept {
+    return config::first_error(config::positive("PredefinedTimeSurface", "tc", tc),
+                               config::require(p > S{0} && p <= S{1}, "PredefinedTimeSurface",
+                                               "p", static_cast<double>(p), "in (0, 1]"));
+  }
+  /// Member-by-member comparison.
+  bool operator==(const PredefinedTimeSurfaceGains&) const = default;
+};
+
+/// The predefined-time sliding surface σ = ė + Φ(e), Φ(e) = (1/(p·T_c))·exp(|e|^p)·sig(e)^(1−p),
+/// T_c > 0, 0 < p ≤ 1: on σ = 0 the error obeys the predefined-time stable system
+/// ė = −(1/(p·T_c))·exp(|e|^p)·sig(e)^(1−p) of Sánchez-Torres, Gómez-Gutiérrez, López &
+/// Loukianov, "A class of predefined-time stable dynamical systems", IMA J. Math. Control Inf.
+/// 35 (2018) (the form as that paper is cited; its text was not reachable here, see
+/// `docs/equations.md#predefined-time-surface`), whose settling time is derived in closed form:
+/// with w = |e|^p, dw/dt = −exp(w)/T_c, so exp(−w) grows at the rate 1/T_c and e reaches 0 at
+/// T(e_0) = T_c·(1 − exp(−|e_0|^p)) < T_c for every e_0 (`settling_time(e0)`).
+/// An algebraic function of (e, ė), so its sampled form is its value at the samples; no state.
+/// Like the terminal surface it is singular at e = 0: Φ'(e) = (1/T_c)·exp(|e|^p)·(1 +
+/// ((1 − p)/p)·|e|^(−p)) is unbounded for p < 1 (for p = 1, Φ jumps by 2/T_c at e = 0).
+/// Φ overflows to ±inf for |e|^p > ln(max) (709 in double, 88 in float), as the gain of every
+/// predefined-time system grows without bound with |e|. OpenSMC 2.0.0's "predefined-time"
+/// surface is a different one, ė + c(t)·e with a time-varying c(t) = (π/(2T_c))/cos(πt/(2T_c))
+/// (a prescribed-time gain, not an algebraic function of the state), not adopted.
+/// Models ErrorSurface.
+template <Signal V>
+class PredefinedTimeSurface {
+ public:
+  /// The signal: one channel per row.
+  using signal_type = V;
+  /// The scalar type of one channel.
+  using scalar_type = scalar_of<V>;
+  /// T_c, p.
+  using Gains = PredefinedTimeSurfaceGains<scalar_type>;
+  /// Stateless: the state is empty.
+  struct State {
+    /// Member-by-member comparison.
+    bool operator==(const State&) const = default;
+  };
+
+  /// Precondition: T_c finite and > 0, p in (0, 1] (else std::invalid_argument naming the
+  /// parameter).
+  PredefinedTimeSurface(scalar_type tc, scalar_type p) : PredefinedTimeSurface(Gains{tc, p}) {}
+  /// Precondition: `g.check()`.
+  explicit PredefinedTimeSurface(const Gains& g) : g_(g) { enforce(g_.check()); }
+  /// The check the constructor enforces, without throwing (for try_make).
+  [[nodiscard]] static ConfigStatus check(scalar_type tc, scalar_type p) noexcept {
+    return Gains{tc, p}.check();
+  }
+
+  /// Φ(e) = (1/(p·T_c))·exp(|e|^p)·sig(e)^(1−p), channel by channel (subnormal e flushed).
+  [[nodiscard]] V reaching(const V& e) const noexcept {
+    return map_channels(e, [this](scalar_type x) noexcept {
+      const scalar_type a = std::fabs(flush_subnormal(x));
+      return std::exp(std::pow(a, g_.p)) * sig(x, scalar_type{1} - g_.p) / (g_.p * g_.tc);
+    });
+  }
+  /// σ = ė + Φ(e), channel by channel.
+  [[nodiscard]] V sigma(const V& e, const V& edot) const noexcept {
+    return V(edot + reaching(e));
+  }
+  /// The settling time of ė = −Φ(e) from e_0 (the motion on σ = 0): T_c·(1 − exp(−|e_0|^p)),
+  /// channel by channel; < T_c for every finite e_0 (it rounds to T_c once exp(−|e_0|^p) is
+  /// below half an ulp of 1, |e_0|^p > 37 in double, 17 in float).
+  [[nodiscard]] V settling_time(const V& e0) const noexcept {
+    return map_channels(e0, [this](scalar_type x) noexcept {
+      return g_.tc * -std::expm1(-std::pow(std::fabs(x), g_.p));
+    });
+  }
+  /// Stateless: nothing to advance.
+  void advance(const V&, scalar_type) noexcept {}
+  /// Stateless: nothing to reset.
+  void reset() noexcept {}
+  /// The gains now.
+  [[nodiscard]] Gains gains() const noexcept { return g_; }
+  /// Replaces the gains when `g.check()` passes and returns its status; otherwise changes
+  /// nothing.
+  ConfigStatus set_gains(const Gains& g) noexcept {
+    const ConfigStatus status = g.check();
+    if (status.ok()) g_ = g;
+    return status;
+  }
+  /// Stateless: the snapshot is empty.
+  [[nodiscard]] State state() const noexcept { return {}; }
+  /// Stateless: nothing to put back.
+  void set_state(const State&) noexcept {}
+
+ private:
+  Gains g_;
 };
 
 }  // namespace hosm

@@ -28,7 +28,9 @@
 // 100 Euler sub-steps, ideal actuator (`StateFeedbackInput<S, 2, 1>` applies row 0 of the
 // padded control). The same measures with e = y, plus the standard metrics of
 // analysis/standard_metrics.hpp through analysis::summary (ISE, IAE, ITAE, RMSE, 2 % settling
-// time, overshoot, ∫u² dt, TV(u)); written to DIR/law_comparison_double_integrator.csv and .md.
+// time, overshoot, ∫u² dt, TV(u)); written to DIR/law_comparison_double_integrator.csv and .md,
+// and every 10th sample of t, y, u to DIR/law_comparison_double_integrator_traces.csv (the
+// plot's lower panels).
 // Default --plant both: both parts.
 
 #include "cli.hpp"
@@ -200,6 +202,7 @@ struct Comparison {
   std::vector<Row> rows;
   std::vector<std::pair<std::string, std::pair<Trace, Trace>>> traces;
   std::vector<Row> di_rows;  // part 2 (Row::actuated unused)
+  std::vector<std::pair<std::string, Trace>> di_traces;  // part 2, for the plot
 
   /// Runs the law made by `make` in both scenarios and times it.
   template <class MakeLaw>
@@ -235,6 +238,7 @@ struct Comparison {
     row.ns_per_update = time_updates(controller(), tr.state, o.timing_updates);
     std::printf("  %-34s max|y| %.2e   hf %.3f   IAE %.3g\n", row.name.c_str(),
                 row.ideal.accuracy, row.ideal.hf, row.ideal.standard.iae);
+    di_traces.emplace_back(row.name, tr);
     di_rows.push_back(std::move(row));
   }
 };
@@ -274,7 +278,7 @@ void print_help() {
       "Part 2 (double_integrator): the relative-degree-2 laws (twisting, continuous twisting,\n"
       "nested and quasi-continuous HOSM, super-twisting on the terminal surfaces, PID, LQR) on\n"
       "y'' = u + 0.5 sin 2t from y = 1, y' = 0, with the standard metrics too; writes\n"
-      "law_comparison_double_integrator.csv and .md.\n"
+      "law_comparison_double_integrator.csv, .md and _traces.csv.\n"
       "  --plant WHICH  paper, double_integrator or both (default both)\n"
       "  --tf SECONDS   run length (default 20)\n"
       "  --timing-updates N  updates per timed run of ns/update, 1 to 1e7 (default 200000)\n"
@@ -388,8 +392,15 @@ void write_table(ex::StagedOutput& staged, const std::string& stem, const std::v
 }
 
 void write_outputs(const Comparison& c, ex::StagedOutput& staged) {
-  if (c.o.double_integrator)
-    write_table(staged, "law_comparison_double_integrator", c.di_rows, 1, true, "y");
+  if (!c.o.double_integrator) return;
+  write_table(staged, "law_comparison_double_integrator", c.di_rows, 1, true, "y");
+  ex::OutputFile f(staged.path("law_comparison_double_integrator_traces.csv"));
+  std::fprintf(f.get(), "law,t,y,u\n");
+  for (const auto& [name, tr] : c.di_traces)
+    for (std::size_t k = 0; k < tr.sigma.size(); k += 10)
+      std::fprintf(f.get(), "\"%s\",%.4f,%.6e,%.6e\n", name.c_str(), static_cast<S>(k) * c.o.T,
+                   tr.sigma[k], tr.u[k]);
+  f.close();
 }
 
 void write_paper_outputs(const Comparison& c, ex::StagedOutput& staged) {
@@ -415,7 +426,7 @@ void run_double_integrator(Comparison& c);
 int run(const Options& o) {
   using namespace hosm;
   ex::StagedOutput staged(o.out);  // --out checked (status 3) before the computation
-  Comparison c{o, {}, {}, {}};
+  Comparison c{o, {}, {}, {}, {}};
   if (o.paper) run_paper(c);
   if (o.double_integrator) run_double_integrator(c);
   if (o.paper) write_paper_outputs(c, staged);

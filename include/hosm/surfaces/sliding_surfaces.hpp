@@ -723,10 +723,11 @@ struct PredefinedTimeSurfaceGains {
 /// An algebraic function of (e, ė), so its sampled form is its value at the samples; no state.
 /// Like the terminal surface it is singular at e = 0: Φ'(e) = (1/T_c)·exp(|e|^p)·(1 +
 /// ((1 − p)/p)·|e|^(−p)) is unbounded for p < 1 (for p = 1, Φ jumps by 2/T_c at e = 0).
-/// Φ overflows to ±inf for |e|^p > ln(max) (709 in double, 88 in float), as the gain of every
-/// predefined-time system grows without bound with |e|. OpenSMC 2.0.0's "predefined-time"
-/// surface is a different one, ė + c(t)·e with a time-varying c(t) = (π/(2T_c))/cos(πt/(2T_c))
-/// (a prescribed-time gain, not an algebraic function of the state), not adopted.
+/// Φ overflows to ±inf once exp(|e|^p) does (|e|^p beyond about 709 in double, 88 in float),
+/// as the gain of every predefined-time system grows without bound with |e|. OpenSMC 2.0.0's
+/// "predefined-time" surface is a different one, ė + c(t)·e with a time-varying
+/// c(t) = (π/(2T_c))/cos(πt/(2T_c)) (a prescribed-time gain, not an algebraic function of the
+/// state), not adopted.
 /// Models ErrorSurface.
 template <Signal V>
 class PredefinedTimeSurface {

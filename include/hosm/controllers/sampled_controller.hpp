@@ -7,6 +7,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/sample_status.hpp"
@@ -246,7 +247,7 @@ class SampledController {
   /// (see the class comment); it does refresh the law's per-sample caches that its telemetry
   /// shows (f̂_k), and it is not const and not for concurrent use. Never returns a
   /// non-finite u.
-  [[nodiscard]] result_type compute(const signal_type& sigma) noexcept {
+  [[nodiscard]] HOSM_HOT_PATH result_type compute(const signal_type& sigma) noexcept {
     // One named result, with u built in place (NRVO; no whole-signal copy per sample).
     const bool in_range = plausible(sigma);
     result_type r = access::make(
@@ -263,14 +264,14 @@ class SampledController {
   /// `compute`, `reset`, `set_state` or `set_gains` at this sample) is computed again from its
   /// σ_k first. A result of another sample (committed already, of an earlier sample, or
   /// default-constructed) changes nothing: `stale_results()` counts it.
-  void commit(const result_type& result, const signal_type& u_applied) noexcept {
+  HOSM_HOT_PATH void commit(const result_type& result, const signal_type& u_applied) noexcept {
     const auto& book = access::book(result);
     if (book.index != index_) [[unlikely]] {
       ++stale_results_;
       return;
     }
     if (book.ticket != ticket_ || book.owner != this) [[unlikely]] {
-      commit(compute(book.sigma), u_applied);
+      commit_recomputed(book.sigma, u_applied);
       return;
     }
     if (!book.faulted_path && all_finite(u_applied)) {
@@ -518,9 +519,15 @@ class SampledController {
     return SampleStatus::law_reset;
   }
 
+  /// commit of a result that is not current: computed again from its σ_k, then committed
+  /// (out of line: it calls commit, which HOSM_HOT_PATH inlines).
+  HOSM_COLD_PATH void commit_recomputed(const signal_type& sigma, const signal_type& u_applied) noexcept {
+    commit(compute(sigma), u_applied);
+  }
+
   /// The fault path of `compute`: statuses channel by channel, the law's output on the usable
   /// channels, the policy's output on the others. `r.u` holds the fast path's result.
-  void faulted_compute(result_type& r) noexcept {
+  HOSM_COLD_PATH void faulted_compute(result_type& r) noexcept {
     auto& book = access::book(r);
     book.faulted_path = true;
     const signal_type& sigma = book.sigma;
@@ -577,7 +584,7 @@ class SampledController {
   /// The fault path of `commit`: the run counters and statuses from the result, a reset of
   /// overflowed states, and only the channels that were usable at `compute` and whose applied
   /// control is finite advance.
-  void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
+  HOSM_COLD_PATH void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
     const auto& book = access::book(r);
     abnormal_ = true;
     status_ = book.statuses;

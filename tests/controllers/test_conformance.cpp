@@ -36,6 +36,8 @@ using namespace hosm;
 
 template <class V>
 using S_ = scalar_of<V>;
+using hosm::test::conformance::bad_on_channel_2;
+using hosm::test::conformance::per_channel;
 
 // ---- laws --------------------------------------------------------------------------------
 
@@ -47,6 +49,8 @@ struct LinearCase {
   static typename type::Gains other_gains() { return {S(4)}; }
   static typename type::Gains bad_gains() { return {S(-1)}; }
   static constexpr const char* bad_parameter = "k";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(10), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(10), S(-1))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -58,6 +62,8 @@ struct ContinuousFirstOrderCase {
   static typename type::Gains other_gains() { return {S(3)}; }
   static typename type::Gains bad_gains() { return {S(0)}; }
   static constexpr const char* bad_parameter = "rho";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(2), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(2), S(0))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -69,6 +75,8 @@ struct BoundaryLayerCase {
   static typename type::Gains other_gains() { return {S(3), S(0.05)}; }
   static typename type::Gains bad_gains() { return {S(2), std::numeric_limits<S>::quiet_NaN()}; }
   static constexpr const char* bad_parameter = "epsilon";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(2), i), per_channel<V>(S(0.1), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(2), bad_on_channel_2<V>(S(0.1), std::numeric_limits<S>::quiet_NaN())}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -88,6 +96,8 @@ struct IdealFiniteTimeCase {
   static typename type::Gains other_gains() { return {S(5)}; }
   static typename type::Gains bad_gains() { return {-std::numeric_limits<S>::infinity()}; }
   static constexpr const char* bad_parameter = "rho";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(2), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(2), -std::numeric_limits<S>::infinity())}; }
   static type make(const typename type::Gains& g) { return type(g, KnownDisturbance{}); }
 };
 
@@ -99,6 +109,8 @@ struct FirstOrderSMCCase {
   static typename type::Gains other_gains() { return {S(2.5)}; }
   static typename type::Gains bad_gains() { return {S(-2)}; }
   static constexpr const char* bad_parameter = "rho";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(1.5), S(-2))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -111,6 +123,8 @@ struct ImplicitFirstOrderSMCCase {
   static typename type::Gains other_gains() { return {S(0.5)}; }
   static typename type::Gains bad_gains() { return {std::numeric_limits<S>::quiet_NaN()}; }
   static constexpr const char* bad_parameter = "rho";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(1.5), std::numeric_limits<S>::quiet_NaN())}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -122,6 +136,8 @@ struct SmoothPICase {
   static typename type::Gains other_gains() { return {S(0.8), S(3)}; }
   static typename type::Gains bad_gains() { return {S(0.5), S(-1)}; }
   static constexpr const char* bad_parameter = "alpha0";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(0.5), i), per_channel<V>(S(5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(0.5), bad_on_channel_2<V>(S(5), S(-1))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -133,6 +149,8 @@ struct SuperTwistingCase {
   static typename type::Gains other_gains() { return {S(2), S(1)}; }
   static typename type::Gains bad_gains() { return {S(0), S(1.4)}; }
   static constexpr const char* bad_parameter = "rho1";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.05), i), per_channel<V>(S(1.4), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(1.05), S(0)), S(1.4)}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -144,6 +162,8 @@ struct GeneralizedSuperTwistingCase {
   static typename type::Gains other_gains() { return {S(2), S(1.5), S(1), S(0.2)}; }
   static typename type::Gains bad_gains() { return {S(1.5), S(2), S(1), S(-0.5)}; }
   static constexpr const char* bad_parameter = "mu2";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.5), i), per_channel<V>(S(2), i), per_channel<V>(S(1), i), per_channel<V>(S(0.5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(1.5), S(2), S(1), bad_on_channel_2<V>(S(0.5), S(-0.5))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -155,6 +175,8 @@ struct ImplicitSuperTwistingCase {
   static typename type::Gains other_gains() { return {S(1.5), S(3)}; }
   static typename type::Gains bad_gains() { return {S(1.05), S(0)}; }
   static constexpr const char* bad_parameter = "rho0";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.05), i), per_channel<V>(S(1.4), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(1.05), bad_on_channel_2<V>(S(1.4), S(0))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -174,6 +196,15 @@ struct AdaptiveSuperTwistingCase {
     return g;
   }
   static constexpr const char* bad_parameter = "alpha0";
+  static typename type::Gains channel_gains(int i) {
+    const auto c = [i](double v) { return per_channel<V>(S(v), i); };
+    return {c(20), c(2), c(1), c(1), c(0.05), c(0.1), c(2), c(50), c(1)};
+  }
+  static typename type::Gains bad_channel_2_gains() {
+    auto g = gains();
+    g.alpha0 = bad_on_channel_2<V>(S(1), S(60));  // above alpha_max on channel 2
+    return g;
+  }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -188,6 +219,8 @@ struct TwistingCase {
   static typename type::Gains other_gains() { return {S(4), S(2)}; }
   static typename type::Gains bad_gains() { return {S(1), S(2)}; }  // r1 ≤ r2
   static constexpr const char* bad_parameter = "r1";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(3), i), per_channel<V>(S(1), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(3), S(0.5)), S(1)}; }
   static type make(const typename type::Gains& g) {
     return type(g, Differentiator1<V>(S(20)));
   }
@@ -205,6 +238,15 @@ struct ContinuousTwistingCase {
     return g;
   }
   static constexpr const char* bad_parameter = "k3";
+  static typename type::Gains channel_gains(int i) {
+    return type::for_lipschitz(per_channel<V>(S(1), i));  // channel i's gains from its own L
+  }
+  static typename type::Gains bad_channel_2_gains() {
+    const auto one = ContinuousTwisting<S>::for_lipschitz(S(1));
+    auto g = gains();
+    g.k3 = bad_on_channel_2<V>(one.k3, one.k4);  // k3 = k4 on channel 2 only
+    return g;
+  }
   static type make(const typename type::Gains& g) { return type(g, Differentiator1<V>(S(20))); }
 };
 
@@ -243,6 +285,8 @@ struct IntegratedTwistingCase {
   static typename type::Gains other_gains() { return {TwistingCase<V>::other_gains()}; }
   static typename type::Gains bad_gains() { return {TwistingCase<V>::bad_gains()}; }
   static constexpr const char* bad_parameter = "r1";
+  static typename type::Gains channel_gains(int i) { return {TwistingCase<V>::channel_gains(i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {TwistingCase<V>::bad_channel_2_gains()}; }
   static type make(const typename type::Gains& g) { return type(TwistingCase<V>::make(g.law)); }
 };
 
@@ -254,8 +298,10 @@ struct DeadbandedCase {
   static typename type::Gains other_gains() { return {SmoothPICase<V>::other_gains(), S(0.05)}; }
   static typename type::Gains bad_gains() { return {SmoothPICase<V>::gains(), S(-0.1)}; }
   static constexpr const char* bad_parameter = "width";
+  static typename type::Gains channel_gains(int i) { return {SmoothPICase<V>::channel_gains(i), per_channel<V>(S(0.02), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {SmoothPICase<V>::gains(), bad_on_channel_2<V>(S(0.02), S(-0.1))}; }
   static type make(const typename type::Gains& g) {
-    return type(SmoothPICase<V>::make(g.term), Deadband<S>(g.width));
+    return type(SmoothPICase<V>::make(g.term), typename type::deadband_type(g.width));
   }
 };
 
@@ -269,6 +315,8 @@ struct SuperTwistingObserverCase {
   static typename type::Gains other_gains() { return {S(2), S(6)}; }
   static typename type::Gains bad_gains() { return {S(-3), S(4)}; }
   static constexpr const char* bad_parameter = "rho1";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(3), i), per_channel<V>(S(4), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(3), S(-3)), S(4)}; }
   static type make(const typename type::Gains& g) {
     type o(g);
     o.set_convergence_rule({S(0.05), 5});  // the monitor's counters are part of the state
@@ -284,6 +332,8 @@ struct SuperTwistingFilterCase {
   static typename type::Gains other_gains() { return {S(3), S(6)}; }
   static typename type::Gains bad_gains() { return {S(1.5), S(0)}; }
   static constexpr const char* bad_parameter = "lambda0";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1.5), i), per_channel<V>(S(2), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(1.5), bad_on_channel_2<V>(S(2), S(0))}; }
   static type make(const typename type::Gains& g) {
     type f(g);
     f.set_convergence_rule({S(0.05), 5});
@@ -299,6 +349,8 @@ struct NonlinearManifoldFilterCase {
   static typename type::Gains other_gains() { return {S(0.5), S(8), S(6)}; }
   static typename type::Gains bad_gains() { return {S(-0.2), S(10), S(5)}; }
   static constexpr const char* bad_parameter = "manifold_gain";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(0.2), i), per_channel<V>(S(10), i), per_channel<V>(S(5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(0.2), S(-0.2)), S(10), S(5)}; }
   static type make(const typename type::Gains& g) {
     type f(g);
     f.set_convergence_rule({S(0.05), 5});
@@ -319,6 +371,8 @@ struct FilterCascadeCase {
     return {SuperTwistingFilterCase<V>::gains(), NonlinearManifoldFilterCase<V>::bad_gains()};
   }
   static constexpr const char* bad_parameter = "manifold_gain";
+  static typename type::Gains channel_gains(int i) { return {SuperTwistingFilterCase<V>::channel_gains(i), NonlinearManifoldFilterCase<V>::channel_gains(i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {SuperTwistingFilterCase<V>::gains(), NonlinearManifoldFilterCase<V>::bad_channel_2_gains()}; }
   static type make(const typename type::Gains& g) {
     return type(SuperTwistingFilterCase<V>::make(g.first),
                 NonlinearManifoldFilterCase<V>::make(g.second));
@@ -342,6 +396,17 @@ struct LevantDifferentiatorCase {
     return g;
   }
   static constexpr const char* bad_parameter = "lambda";
+  static typename type::Gains channel_gains(int i) {
+    auto g = gains();
+    g.lipschitz = per_channel<V>(S(2), i);
+    g.lambdas[1] = per_channel<V>(LevantDifferentiator<S, 2>::standard_lambdas()[1], i);
+    return g;
+  }
+  static typename type::Gains bad_channel_2_gains() {
+    auto g = gains();
+    g.lambdas[2] = bad_on_channel_2<V>(LevantDifferentiator<S, 2>::standard_lambdas()[2], S(0));
+    return g;
+  }
   static type make(const typename type::Gains& g) {
     type d(g);
     d.set_convergence_rule({S(0.01), 5});
@@ -358,6 +423,8 @@ struct LinearDisturbanceObserverCase {
   static typename type::Gains other_gains() { return {S(60)}; }
   static typename type::Gains bad_gains() { return {S(-30)}; }
   static constexpr const char* bad_parameter = "bandwidth";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(30), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(30), S(-30))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -369,6 +436,8 @@ struct ExtendedStateObserverCase {
   static typename type::Gains other_gains() { return {S(25)}; }
   static typename type::Gains bad_gains() { return {S(0)}; }
   static constexpr const char* bad_parameter = "bandwidth";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(40), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {bad_on_channel_2<V>(S(40), S(0))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -380,6 +449,8 @@ struct HighGainObserverCase {
   static typename type::Gains other_gains() { return {{S(2), S(1)}, S(0.05)}; }
   static typename type::Gains bad_gains() { return {{S(3), S(2)}, S(-0.02)}; }
   static constexpr const char* bad_parameter = "epsilon";
+  static typename type::Gains channel_gains(int i) { return {{per_channel<V>(S(3), i), per_channel<V>(S(2), i)}, per_channel<V>(S(0.02), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {{S(3), S(2)}, bad_on_channel_2<V>(S(0.02), S(-0.02))}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -398,6 +469,8 @@ struct DisturbanceCompensationCase {
     return {SuperTwistingObserverCase<V>::gains(), FilterCascadeCase<V>::bad_gains()};
   }
   static constexpr const char* bad_parameter = "manifold_gain";
+  static typename type::Gains channel_gains(int i) { return {SuperTwistingObserverCase<V>::channel_gains(i), FilterCascadeCase<V>::channel_gains(i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {SuperTwistingObserverCase<V>::gains(), FilterCascadeCase<V>::bad_channel_2_gains()}; }
   static type make(const typename type::Gains& g) {
     return type(SuperTwistingObserverCase<V>::make(g.observer), FilterCascadeCase<V>::make(g.filter));
   }
@@ -418,6 +491,8 @@ struct Eq14SumCase {
     return {{LinearCase<V>::gains(), SmoothPICase<V>::gains(), DisturbanceCompensationCase<V>::bad_gains()}};
   }
   static constexpr const char* bad_parameter = "manifold_gain";
+  static typename type::Gains channel_gains(int i) { return {{LinearCase<V>::channel_gains(i), SmoothPICase<V>::channel_gains(i), DisturbanceCompensationCase<V>::channel_gains(i)}}; }
+  static typename type::Gains bad_channel_2_gains() { return {{LinearCase<V>::gains(), SmoothPICase<V>::gains(), DisturbanceCompensationCase<V>::bad_channel_2_gains()}}; }
   static type make(const typename type::Gains& g) {
     return sum(LinearCase<V>::make(std::get<0>(g.terms)), SmoothPICase<V>::make(std::get<1>(g.terms)),
                DisturbanceCompensationCase<V>::make(std::get<2>(g.terms)));
@@ -441,6 +516,8 @@ struct DeadbandedSumCase {
     return {{LinearCase<V>::gains(), DeadbandedCase<V>::bad_gains(), SuperTwistingCase<V>::gains()}};
   }
   static constexpr const char* bad_parameter = "width";
+  static typename type::Gains channel_gains(int i) { return {{LinearCase<V>::channel_gains(i), DeadbandedCase<V>::channel_gains(i), SuperTwistingCase<V>::channel_gains(i)}}; }
+  static typename type::Gains bad_channel_2_gains() { return {{LinearCase<V>::gains(), DeadbandedCase<V>::bad_channel_2_gains(), SuperTwistingCase<V>::gains()}}; }
   static type make(const typename type::Gains& g) {
     return sum(LinearCase<V>::make(std::get<0>(g.terms)), DeadbandedCase<V>::make(std::get<1>(g.terms)),
                SuperTwistingCase<V>::make(std::get<2>(g.terms)));
@@ -466,6 +543,18 @@ struct InputGainCase {
     return {Eq14SumCase<V>::gains(), zero_b};
   }
   static constexpr const char* bad_parameter = "b";
+  static typename type::Gains channel_gains(int i) {
+    return {Eq14SumCase<V>::channel_gains(i), b(S(2))};
+  }
+  static typename type::Gains bad_channel_2_gains() {
+    if constexpr (std::floating_point<V>) {
+      return bad_gains();
+    } else {
+      V zero_b = b(S(2));
+      zero_b[2] = S(0);
+      return {Eq14SumCase<V>::gains(), zero_b};
+    }
+  }
   static type make(const typename type::Gains& g) {
     return with_input_gain(Eq14SumCase<V>::make(g.law), g.b);
   }
@@ -479,6 +568,8 @@ struct ObserverCompensationCase {
   static typename type::Gains other_gains() { return {SuperTwistingObserverCase<V>::other_gains()}; }
   static typename type::Gains bad_gains() { return {SuperTwistingObserverCase<V>::bad_gains()}; }
   static constexpr const char* bad_parameter = "rho1";
+  static typename type::Gains channel_gains(int i) { return {SuperTwistingObserverCase<V>::channel_gains(i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {SuperTwistingObserverCase<V>::bad_channel_2_gains()}; }
   static type make(const typename type::Gains& g) {
     return type(SuperTwistingObserverCase<V>::make(g.observer));
   }
@@ -493,6 +584,8 @@ struct PIDCase {
   static typename type::Gains other_gains() { return {S(6), S(1), S(0.1), S(20)}; }
   static typename type::Gains bad_gains() { return {S(4), S(-2), S(0.3), S(10)}; }
   static constexpr const char* bad_parameter = "ki";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(4), i), per_channel<V>(S(2), i), per_channel<V>(S(0.3), i), per_channel<V>(S(10), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(4), bad_on_channel_2<V>(S(2), S(-2)), S(0.3), S(10)}; }
   static type make(const typename type::Gains& g) {
     return type(g);
   }
@@ -507,6 +600,8 @@ struct PIDBackCalculationCase {
   static typename type::Gains other_gains() { return {S(6), S(1), S(0.1), S(20)}; }
   static typename type::Gains bad_gains() { return {S(4), S(2), S(0.3), S(0)}; }
   static constexpr const char* bad_parameter = "derivative_filter_n";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(4), i), per_channel<V>(S(2), i), per_channel<V>(S(0.3), i), per_channel<V>(S(10), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(4), S(2), S(0.3), bad_on_channel_2<V>(S(10), S(0))}; }
   static type make(const typename type::Gains& g) {
     return type(g, BackCalculation<S>{S(0.05)});
   }
@@ -552,6 +647,8 @@ struct FixedTimeSMCCase {
   static typename type::Gains other_gains() { return {S(2), S(0.5), S(0), S(0.7), S(2.2)}; }
   static typename type::Gains bad_gains() { return {S(1), S(1), S(0.5), S(1.5), S(1.5)}; }
   static constexpr const char* bad_parameter = "alpha";
+  static typename type::Gains channel_gains(int i) { return {per_channel<V>(S(1), i), per_channel<V>(S(1), i), per_channel<V>(S(0.5), i), per_channel<V>(S(0.4), i), per_channel<V>(S(1.5), i)}; }
+  static typename type::Gains bad_channel_2_gains() { return {S(1), S(1), S(0.5), bad_on_channel_2<V>(S(0.5), S(1.5)), S(1.5)}; }
   static type make(const typename type::Gains& g) { return type(g); }
 };
 
@@ -622,6 +719,22 @@ namespace conf = hosm::test::conformance;
 #ifndef HOSM_STATE_FEEDBACK_LAWS
 #define HOSM_STATE_FEEDBACK_LAWS (DiscreteLQRCase, HierarchicalSMCCase)
 #endif
+// The cases whose gains are per channel (one per channel, or one for all): the per-channel
+// properties (check_per_channel_gains, check_bad_gain_on_channel_2) on the vector signals.
+// Not in it: NestedHOSM, QuasiContinuousHOSM (one set of β, α for every channel: out of the
+// per-channel scope) and the scalar-only and state-feedback lists.
+#ifndef HOSM_PER_CHANNEL
+#define HOSM_PER_CHANNEL                                                                     \
+  (LinearCase, ContinuousFirstOrderCase, BoundaryLayerCase, IdealFiniteTimeCase,            \
+   FirstOrderSMCCase, ImplicitFirstOrderSMCCase, SmoothPICase, SuperTwistingCase,             \
+   GeneralizedSuperTwistingCase, ImplicitSuperTwistingCase, AdaptiveSuperTwistingCase,        \
+   TwistingCase, ContinuousTwistingCase, IntegratedTwistingCase, DeadbandedCase,              \
+   DisturbanceCompensationCase, Eq14SumCase, DeadbandedSumCase, ObserverCompensationCase,     \
+   PIDCase, PIDBackCalculationCase, FixedTimeSMCCase, SuperTwistingObserverCase,              \
+   SuperTwistingFilterCase, NonlinearManifoldFilterCase, FilterCascadeCase,                   \
+   LevantDifferentiatorCase, LinearDisturbanceObserverCase, ExtendedStateObserverCase,       \
+   HighGainObserverCase, InputGainCase)
+#endif
 #define HOSM_SIGNALS (float, double, Eigen::Vector3f, Eigen::Vector3d)
 #define HOSM_VECTORS (Eigen::Vector3f, Eigen::Vector3d)
 #define HOSM_SCALARS (float, double)
@@ -662,6 +775,19 @@ TEMPLATE_PRODUCT_TEST_CASE("conformance laws: vector channels equal independent 
 TEMPLATE_PRODUCT_TEST_CASE("conformance estimators: vector channels equal independent scalar runs",
                            "[conformance]", HOSM_ESTIMATORS, HOSM_VECTORS) {
   conf::check_channels_independent<TestType>();
+}
+
+// Per-channel gains, vector signals: channel i with gains g_i is the scalar component with g_i;
+// a bad gain on channel 2 only is rejected naming channel 2 and changes nothing.
+TEMPLATE_PRODUCT_TEST_CASE("conformance: per-channel gains give channel by channel the scalar "
+                           "component with those gains",
+                           "[conformance][per_channel]", HOSM_PER_CHANNEL, HOSM_VECTORS) {
+  conf::check_per_channel_gains<TestType>();
+}
+TEMPLATE_PRODUCT_TEST_CASE("conformance: a bad gain on channel 2 only is rejected naming channel 2 "
+                           "and changes nothing",
+                           "[conformance][per_channel]", HOSM_PER_CHANNEL, HOSM_VECTORS) {
+  conf::check_bad_gain_on_channel_2<TestType>();
 }
 
 // Control laws only: a SampledController runs a ControlLaw.

@@ -9,6 +9,7 @@
 #include <hosm/controllers/super_twisting.hpp>
 #include <hosm/core/concepts.hpp>
 #include <hosm/core/config_error.hpp>
+#include <hosm/core/gain.hpp>
 #include <hosm/core/integral_clamp.hpp>
 #include <hosm/core/sample.hpp>
 #include <hosm/core/tuning.hpp>
@@ -36,40 +37,44 @@ using Catch::Matchers::MessageMatches;
 using hosm::IntegralLaw;
 using hosm::Sample;
 
-/// A user-defined shape: the linear PI law u = −kp·σ − ki·∫σdτ (φ1 = φ2 = σ).
-template <std::floating_point S>
+/// A user-defined shape: the linear PI law u = −kp·σ − ki·∫σdτ (φ1 = φ2 = σ), its gains one
+/// per channel (or one for all).
+template <hosm::Signal V>
 struct LinearPIShape {
-  using scalar_type = S;
+  using signal_type = V;
+  using scalar_type = hosm::scalar_of<V>;
+  using S = scalar_type;
   struct Gains {
-    S kp;
-    S ki;
+    hosm::Gain<V> kp;
+    hosm::Gain<V> ki;
     [[nodiscard]] hosm::ConfigStatus check() const noexcept {
       return hosm::config::first_error(hosm::config::positive("LinearPI", "kp", kp),
                                        hosm::config::positive("LinearPI", "ki", ki));
     }
     bool operator==(const Gains&) const = default;
   };
-  [[nodiscard]] static S k1(const Gains& g) noexcept { return g.kp; }
-  [[nodiscard]] static S k2(const Gains& g) noexcept { return g.ki; }
-  [[nodiscard]] static S phi1(const Gains&, S sigma) noexcept { return sigma; }
-  [[nodiscard]] static S phi2(const Gains&, S sigma) noexcept { return sigma; }
+  [[nodiscard]] static S k1(const Gains& g, int i) noexcept { return hosm::channel(g.kp, i); }
+  [[nodiscard]] static S k2(const Gains& g, int i) noexcept { return hosm::channel(g.ki, i); }
+  [[nodiscard]] static S phi1(const Gains&, int, S sigma) noexcept { return sigma; }
+  [[nodiscard]] static S phi2(const Gains&, int, S sigma) noexcept { return sigma; }
 };
 
 /// Not a shape: no φ2.
 struct ShapeWithoutPhi2 {
+  using signal_type = double;
   using scalar_type = double;
   struct Gains {
     double k;
     [[nodiscard]] hosm::ConfigStatus check() const noexcept { return hosm::config::ok; }
     bool operator==(const Gains&) const = default;
   };
-  static double k1(const Gains& g) noexcept { return g.k; }
-  static double k2(const Gains& g) noexcept { return g.k; }
-  static double phi1(const Gains&, double s) noexcept { return s; }
+  static double k1(const Gains& g, int) noexcept { return g.k; }
+  static double k2(const Gains& g, int) noexcept { return g.k; }
+  static double phi1(const Gains&, int, double s) noexcept { return s; }
 };
 
 template <class V>
-using LinearPI = IntegralLaw<V, LinearPIShape<hosm::scalar_of<V>>>;
+using LinearPI = IntegralLaw<V, LinearPIShape<V>>;
 
 static_assert(hosm::IntegralLawShape<hosm::SmoothPIShape<double>>);
 static_assert(hosm::IntegralLawShape<hosm::SuperTwistingShape<float>>);
@@ -88,11 +93,12 @@ constexpr bool is_instance =
                  typename IntegralLaw<typename Named::signal_type, Shape, Clamp>::State>;
 static_assert(is_instance<hosm::SmoothPI<double>, hosm::SmoothPIShape<double>, hosm::NoIntegralClamp>);
 static_assert(is_instance<hosm::SmoothPI<Eigen::Vector3f, hosm::IntegralClamp<float>>,
-                          hosm::SmoothPIShape<float>, hosm::IntegralClamp<float>>);
+                          hosm::SmoothPIShape<Eigen::Vector3f>, hosm::IntegralClamp<float>>);
 static_assert(is_instance<hosm::SuperTwisting<float>, hosm::SuperTwistingShape<float>,
                           hosm::NoIntegralClamp>);
 static_assert(is_instance<hosm::GeneralizedSuperTwisting<Eigen::Vector2d>,
-                          hosm::GeneralizedSuperTwistingShape<double>, hosm::NoIntegralClamp>);
+                          hosm::GeneralizedSuperTwistingShape<Eigen::Vector2d>,
+                          hosm::NoIntegralClamp>);
 static_assert(!std::derived_from<hosm::SmoothPI<double>,
                                  IntegralLaw<double, hosm::SuperTwistingShape<double>>>);
 
@@ -130,9 +136,9 @@ TEST_CASE("IntegralLaw: a named instance and the bare template step bit for bit 
           "[controllers][integral_law]") {
   using V = Eigen::Vector4d;
   hosm::SmoothPI<V> named(0.05, 5.0);
-  IntegralLaw<V, hosm::SmoothPIShape<double>> bare({0.05, 5.0});
+  IntegralLaw<V, hosm::SmoothPIShape<V>> bare({0.05, 5.0});
   hosm::GeneralizedSuperTwisting<V> gst(3.5, 6.0, 1.0, 0.5);
-  IntegralLaw<V, hosm::GeneralizedSuperTwistingShape<double>> bare_gst({3.5, 6.0, 1.0, 0.5});
+  IntegralLaw<V, hosm::GeneralizedSuperTwistingShape<V>> bare_gst({3.5, 6.0, 1.0, 0.5});
   for (const V& sigma : hosm::test::kernel_sigmas<double>(200)) {
     const Sample<V> s{0, 0.0, sigma, 1e-3};
     const V u = named.output(s);
@@ -154,7 +160,7 @@ TEMPLATE_TEST_CASE("IntegralLaw: the channel kernels of a user-defined shape are
   const auto states = [](const auto& law) { return std::vector<V>{law.integral()}; };
   const LinearPI<V> plain({TestType(2), TestType(3)});
   hosm::test::require_law_kernels_match(plain, plain, states);
-  const IntegralLaw<V, LinearPIShape<TestType>, hosm::IntegralClamp<TestType>> clamped(
+  const IntegralLaw<V, LinearPIShape<V>, hosm::IntegralClamp<TestType>> clamped(
       {TestType(2), TestType(3)}, hosm::IntegralClamp{TestType(0.01)});
   hosm::test::require_law_kernels_match(clamped, clamped, states);
 }

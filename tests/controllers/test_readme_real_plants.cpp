@@ -81,3 +81,38 @@ TEST_CASE("README: run-time gains and state", "[readme]") {
   CHECK(u_again == u_first);            // bit for bit
   CHECK(c.sample_index() == 2000);
 }
+
+// The README's "Per-channel gains" example, compiled and run.
+TEST_CASE("README: per-channel gains", "[readme]") {
+  using Eigen::Vector3d;
+  // rho1 one per channel, rho0 one for all three channels.
+  const SuperTwisting<Vector3d> st({.rho1 = Vector3d(1.5, 2.0, 2.5), .rho0 = 1.1});
+  auto c = sampled(Linear<Vector3d>{10.0} + st, 1e-3);
+  CHECK(std::get<1>(c.gains().terms).rho1[2] == 2.5);
+  CHECK(std::get<1>(c.gains().terms).rho0[2] == 1.1);
+
+  // Channel 1 is the scalar controller with channel 1's gains, bit for bit.
+  auto one =
+      sampled(Linear<double>{10.0} + SuperTwisting<double>({.rho1 = 2.0, .rho0 = 1.1}), 1e-3);
+  Vector3d sigma(0.5, -0.3, 0.2);
+  double sigma1 = -0.3;
+  bool same = true;
+  for (int k = 0; k < 500; ++k) {
+    const auto r = c.compute(sigma);
+    const auto r1 = one.compute(sigma1);
+    same = same && r.u[1] == r1.u;
+    c.commit(r, r.u);
+    one.commit(r1, r1.u);
+    sigma += 1e-3 * (r.u + Vector3d::Constant(std::sin(1e-3 * k)));
+    sigma1 += 1e-3 * (r1.u + std::sin(1e-3 * k));
+  }
+  CHECK(same);
+
+  // A bad gain on one channel: rejected, naming the channel; nothing changes.
+  auto g = c.gains();
+  std::get<1>(g.terms).rho1 = Vector3d(1.5, -2.0, 2.5);
+  const hosm::ConfigStatus rejected = c.set_gains(g);
+  CHECK(rejected.message() ==
+        "hosm::SuperTwisting: parameter 'rho1' (channel 1) must be finite and > 0, got -2");
+  CHECK(std::get<1>(c.gains().terms).rho1[1] == 2.0);
+}

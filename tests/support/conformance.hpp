@@ -24,6 +24,14 @@
 //   SampledController never gives a non-finite u, and its own state round trip (mid-fault)
 //   continues bit for bit.
 //
+// Per-channel gains (the cases whose gains are one per channel, or one for all): each such
+// case also has
+//     static typename type::Gains channel_gains(int i);   // distinct gains per channel
+//     static typename type::Gains bad_channel_2_gains();  // bad_parameter bad on channel 2 only
+// written with per_channel<V>(value, i) and bad_on_channel_2<V>(good, bad) below: for a
+// vector V, channel j's gains are the scalar case's channel_gains(j); for a scalar V,
+// channel_gains(i) are the gains of the scalar component that stands for channel i.
+//
 // The component is driven open loop by deterministic signals that cross zero on every
 // channel: a law gets σ_k and is advanced with its own output, an observer gets σ_k and an
 // applied u_k, a filter (or differentiator) gets the input x_k = σ_k.
@@ -31,6 +39,7 @@
 #include <hosm/controllers/sampled_controller.hpp>
 #include <hosm/core/concepts.hpp>
 #include <hosm/core/config_error.hpp>
+#include <hosm/core/gain.hpp>
 #include <hosm/core/sample.hpp>
 #include <hosm/core/signal.hpp>
 #include <hosm/core/tuning.hpp>
@@ -153,6 +162,36 @@ auto run(Comp& c, int from, int to, int history = 0) {
   return out;
 }
 
+/// The factor of channel i's gains in the per-channel property: 1, 1.5, 2, …
+template <class S>
+S channel_factor(int i) {
+  return static_cast<S>(1.0 + 0.5 * i);
+}
+
+/// A gain of a case's channel_gains(i): for a scalar V, value·factor(i) (the scalar component
+/// standing for channel i); for a vector V, value·factor(j) on channel j (i unused).
+template <class V>
+Gain<V> per_channel(scalar_of<V> value, int i) {
+  using S = scalar_of<V>;
+  if constexpr (std::floating_point<V>) {
+    return value * channel_factor<S>(i);
+  } else {
+    (void)i;
+    V v = zero_signal<V>();
+    for (int j = 0; j < channels_of<V>; ++j) v[j] = value * channel_factor<S>(j);
+    return v;
+  }
+}
+
+/// A per-channel gain that is `good` on every channel but channel 2, `bad` there.
+template <class V>
+Gain<V> bad_on_channel_2(scalar_of<V> good, scalar_of<V> bad) {
+  static_assert(!std::floating_point<V> && channels_of<V> >= 3, "for vectors of 3 channels or more");
+  V v = constant_signal<V>(good);
+  v[2] = bad;
+  return v;
+}
+
 /// The component reaches the checks' API: Gains with check(), gains(), set_gains(), State,
 /// state(), set_state() (the concepts of core/tuning.hpp).
 template <class Case>
@@ -230,6 +269,62 @@ void check_channels_independent() {
     INFO("channel " << i);
     CHECK(same);
   }
+}
+
+/// Per-channel gains: a vector component whose channel i has the gains g_i gives, channel by
+/// channel, the bits of the scalar component with g_i (g_i = the scalar case's
+/// channel_gains(i), distinct for every channel).
+template <class Case>
+void check_per_channel_gains() {
+  using V = signal_of<Case>;
+  using S = scalar_of<V>;
+  static_assert(!std::floating_point<V>, "for vector signals");
+  using ScalarCase = rebind_t<Case, S>;
+  REQUIRE(Case::channel_gains(0).check().ok());
+  REQUIRE_FALSE(ScalarCase::channel_gains(0) == ScalarCase::channel_gains(2));
+  auto vec = Case::make(Case::channel_gains(0));
+  CHECK(vec.gains() == Case::channel_gains(0));
+  const auto outputs = run(vec, 0, samples);
+  for (int i = 0; i < channels_of<V>; ++i) {
+    REQUIRE(ScalarCase::channel_gains(i).check().ok());
+    auto one = ScalarCase::make(ScalarCase::channel_gains(i));
+    bool same = true;
+    for (int k = 0; k < samples; ++k) {
+      const S y = step(one, k, channel_signal<S>(k, i), channel_input<S>(k, i));
+      const S v = channel(outputs[static_cast<std::size_t>(k)], i);
+      same = same && std::memcmp(&y, &v, sizeof y) == 0;
+    }
+    INFO("channel " << i);
+    CHECK(same);
+  }
+}
+
+/// A bad gain on channel 2 only: check(), the constructor and set_gains() reject it naming the
+/// parameter and channel 2, and set_gains changes nothing (gains, state, later outputs).
+template <class Case>
+void check_bad_gain_on_channel_2() {
+  const auto bad = Case::bad_channel_2_gains();
+  const ConfigStatus status = bad.check();
+  REQUIRE_FALSE(status.ok());
+  CHECK(std::string(status.parameter) == Case::bad_parameter);
+  CHECK(status.channel == 2);
+  const std::string named = std::string("'") + Case::bad_parameter + "' (channel 2)";
+  CHECK_THAT(status.message(), Catch::Matchers::ContainsSubstring(named));
+  CHECK_THROWS_MATCHES(Case::make(bad), std::invalid_argument,
+                       Catch::Matchers::MessageMatches(Catch::Matchers::ContainsSubstring(named)));
+
+  auto c = Case::make(Case::gains());
+  auto twin = Case::make(Case::gains());
+  (void)run(c, 0, checkpoint);
+  (void)run(twin, 0, checkpoint);
+  const auto gains_before = c.gains();
+  const auto state_before = c.state();
+  const ConfigStatus rejected = c.set_gains(bad);
+  CHECK_FALSE(rejected.ok());
+  CHECK(rejected.channel == 2);
+  CHECK(c.gains() == gains_before);
+  CHECK(c.state() == state_before);
+  CHECK(bits_equal(run(c, checkpoint, samples), run(twin, checkpoint, samples)));
 }
 
 /// set_gains(bad) changes nothing: gains, state and every later output are those of a twin

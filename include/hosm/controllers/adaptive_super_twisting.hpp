@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#adaptive-super-twisting`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -14,20 +15,33 @@
 namespace hosm {
 
 /// The parameters of AdaptiveSuperTwisting (names as in Shtessel, Taleb & Plestan 2012).
-template <std::floating_point S>
+/// On the signal V: each parameter one per channel, or one for all (channel i adapts with
+/// its own).
+template <Signal V>
 struct AdaptiveSuperTwistingParameters {
-  S omega1;     ///< ω1 > 0, with γ1 the adaptation rate ω1·√(γ1/2) [1/s]
-  S gamma1;     ///< γ1 > 0
-  S epsilon;    ///< ε > 0 in β = 2εα + λ + 4ε²
-  S lambda;     ///< λ > 0 in β = 2εα + λ + 4ε²
-  S mu;         ///< μ > 0: the band |σ| ≤ μ in which α decreases [units of σ]
-  S alpha_min;  ///< α_m > 0: below it α grows at the rate η
-  S eta;        ///< η > 0 [1/s]
-  S alpha_max;  ///< upper gain bound α ≤ α_max (not in the paper; saturation of the adaptation)
-  S alpha0;     ///< initial α, in [α_m, α_max]
+  /// ω1 > 0, with γ1 the adaptation rate ω1·√(γ1/2) [1/s]: one per channel, or one for all.
+  Gain<V> omega1;
+  /// γ1 > 0: one per channel, or one for all.
+  Gain<V> gamma1;
+  /// ε > 0 in β = 2εα + λ + 4ε²: one per channel, or one for all.
+  Gain<V> epsilon;
+  /// λ > 0 in β = 2εα + λ + 4ε²: one per channel, or one for all.
+  Gain<V> lambda;
+  /// μ > 0: the band |σ| ≤ μ in which α decreases [units of σ]: one per channel, or one for
+  /// all.
+  Gain<V> mu;
+  /// α_m > 0: below it α grows at the rate η: one per channel, or one for all.
+  Gain<V> alpha_min;
+  /// η > 0 [1/s]: one per channel, or one for all.
+  Gain<V> eta;
+  /// upper gain bound α ≤ α_max (not in the paper; saturation of the adaptation): one per
+  /// channel, or one for all.
+  Gain<V> alpha_max;
+  /// initial α, in [α_m, α_max]: one per channel, or one for all.
+  Gain<V> alpha0;
 
-  /// Every parameter finite and > 0, α_m ≤ α_max, α_m ≤ α0 ≤ α_max; the error names the
-  /// first parameter that is not.
+  /// Every parameter finite and > 0, α_m ≤ α_max, α_m ≤ α0 ≤ α_max (channel by channel); the
+  /// error names the first parameter that is not (and its channel, for a vector).
   [[nodiscard]] ConfigStatus check() const noexcept {
     constexpr const char* c = "AdaptiveSuperTwisting";
     return config::first_error(
@@ -35,10 +49,15 @@ struct AdaptiveSuperTwistingParameters {
         config::positive(c, "epsilon", epsilon), config::positive(c, "lambda", lambda),
         config::positive(c, "mu", mu), config::positive(c, "alpha_min", alpha_min),
         config::positive(c, "eta", eta), config::positive(c, "alpha_max", alpha_max),
-        config::require(alpha_max >= alpha_min, c, "alpha_max", static_cast<double>(alpha_max),
-                        ">= alpha_min"),
-        config::require(alpha0 >= alpha_min && alpha0 <= alpha_max, c, "alpha0",
-                        static_cast<double>(alpha0), "in [alpha_min, alpha_max]"));
+        config::each_channel<V>([this](int i) {
+          return config::require(channel(alpha_max, i) >= channel(alpha_min, i), c, "alpha_max",
+                                 static_cast<double>(channel(alpha_max, i)), ">= alpha_min");
+        }),
+        config::each_channel<V>([this](int i) {
+          const auto a0 = channel(alpha0, i);
+          return config::require(a0 >= channel(alpha_min, i) && a0 <= channel(alpha_max, i), c,
+                                 "alpha0", static_cast<double>(a0), "in [alpha_min, alpha_max]");
+        }));
   }
   /// Member-by-member comparison.
   bool operator==(const AdaptiveSuperTwistingParameters&) const = default;
@@ -59,6 +78,7 @@ struct AdaptiveSuperTwistingParameters {
 ///
 /// Discrete form (forward Euler at T): u_k = −α_k·⌊σ_k⌉^½ + v_k,
 /// v_{k+1} = v_k − T·(β_k/2)·sign σ_k, α_{k+1} = clamp(α_k + T·α̇_k, α_m, α_max), α̇_k as above.
+/// Channel i adapts with its own parameters (each one per channel, or one for all).
 /// Preconditions: every parameter finite and > 0, α_m ≤ α0 ≤ α_max. Models ControlLaw.
 template <Signal V>
 class AdaptiveSuperTwisting {
@@ -68,7 +88,7 @@ class AdaptiveSuperTwisting {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<V>;
   /// The parameters.
-  using parameters_type = AdaptiveSuperTwistingParameters<scalar_type>;
+  using parameters_type = AdaptiveSuperTwistingParameters<V>;
   /// The gains, for `gains()` / `set_gains()`: the parameters (α0 is used by `reset()` only).
   using Gains = parameters_type;
   /// The state: the adapted gain α and the integral term v, per channel.
@@ -102,20 +122,22 @@ class AdaptiveSuperTwisting {
   /// v_{k+1} = v_k − T·(β_k/2)·sign σ_k; α_{k+1} = clamp(α_k + T·α̇_k, α_m, α_max).
   void advance(const Sample<V>& s, const V&) noexcept {
     const scalar_type T = s.period;
-    const scalar_type rate = p_.omega1 * std::sqrt(p_.gamma1 / scalar_type{2});
     for (int i = 0; i < channels_of<V>; ++i) {
+      const scalar_type rate =
+          channel(p_.omega1, i) * std::sqrt(channel(p_.gamma1, i) / scalar_type{2});
+      const scalar_type alpha_min = channel(p_.alpha_min, i);
       const scalar_type sigma = channel(s.sigma, i);
       scalar_type& alpha = channel(alpha_, i);
-      channel(v_, i) -= T * (beta_of(alpha) / scalar_type{2}) * sign(sigma);
+      channel(v_, i) -= T * (beta_of(alpha, i) / scalar_type{2}) * sign(sigma);
       const scalar_type alpha_dot =
-          alpha > p_.alpha_min ? rate * sign(std::fabs(sigma) - p_.mu) : p_.eta;
-      alpha = std::fmax(p_.alpha_min, std::fmin(p_.alpha_max, alpha + T * alpha_dot));
+          alpha > alpha_min ? rate * sign(std::fabs(sigma) - channel(p_.mu, i)) : channel(p_.eta, i);
+      alpha = std::fmax(alpha_min, std::fmin(channel(p_.alpha_max, i), alpha + T * alpha_dot));
     }
   }
 
   /// α = α0 on every channel, v = 0.
   void reset() noexcept {
-    alpha_ = constant_signal<V>(p_.alpha0);
+    alpha_ = generate_channels<V>([this](int i) noexcept { return channel(p_.alpha0, i); });
     v_ = zero_signal<V>();
   }
 
@@ -123,7 +145,8 @@ class AdaptiveSuperTwisting {
   [[nodiscard]] const V& alpha() const noexcept { return alpha_; }
   /// β = 2εα + λ + 4ε² per channel.
   [[nodiscard]] V beta() const noexcept {
-    return map_channels(alpha_, [this](scalar_type a) noexcept { return beta_of(a); });
+    return generate_channels<V>(
+        [this](int i) noexcept { return beta_of(channel(alpha_, i), i); });
   }
   /// v, the integral term.
   [[nodiscard]] const V& integral() const noexcept { return v_; }
@@ -149,8 +172,10 @@ class AdaptiveSuperTwisting {
   }
 
  private:
-  [[nodiscard]] scalar_type beta_of(scalar_type alpha) const noexcept {
-    return scalar_type{2} * p_.epsilon * alpha + p_.lambda + scalar_type{4} * p_.epsilon * p_.epsilon;
+  [[nodiscard]] scalar_type beta_of(scalar_type alpha, int i) const noexcept {
+    const scalar_type epsilon = channel(p_.epsilon, i);
+    return scalar_type{2} * epsilon * alpha + channel(p_.lambda, i) +
+           scalar_type{4} * epsilon * epsilon;
   }
 
   parameters_type p_;

@@ -7,6 +7,7 @@
 /// Equations: `docs/equations.md#boundary-layer`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -47,7 +48,8 @@ struct SigmoidLayer {
 /// enters |σ| ≤ ε in finite time and settles where ρ·Shape(σ, ε) balances f, i.e.
 /// |σ| ≲ ε·F/ρ (SaturationLayer) or ε·F/(ρ − F) (SigmoidLayer). Inside the layer the law is the linear
 /// gain ρ/ε, so a sampled loop needs ρ·T/ε < 2 (forward-Euler stability of dσ/dt = −(ρ/ε)σ)
-/// to avoid a sampling-rate oscillation. Stateless.
+/// to avoid a sampling-rate oscillation. Channel i with its own ρ_i, ε_i (each one per
+/// channel, or one for all). Stateless.
 /// Preconditions: ρ > 0, ε > 0. Models ControlLaw.
 template <Signal V, class Shape = SaturationLayer>
 class BoundaryLayer {
@@ -61,10 +63,10 @@ class BoundaryLayer {
 
   /// The gain ρ and the layer half-width ε, for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ > 0 (units of u).
-    scalar_type rho;
-    /// ε > 0 (units of σ).
-    scalar_type epsilon;
+    /// ρ > 0 (units of u): one per channel, or one for all.
+    Gain<V> rho;
+    /// ε > 0 (units of σ): one per channel, or one for all.
+    Gain<V> epsilon;
     /// ρ, ε finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("BoundaryLayer", "rho", rho),
@@ -79,30 +81,30 @@ class BoundaryLayer {
   /// From the Gains aggregate; the same preconditions.
   explicit BoundaryLayer(const Gains& g) : BoundaryLayer(g.rho, g.epsilon) {}
   /// Preconditions ρ, ε > 0 (else std::invalid_argument).
-  BoundaryLayer(scalar_type rho, scalar_type epsilon) : rho_(rho), epsilon_(epsilon) {
+  BoundaryLayer(Gain<V> rho, Gain<V> epsilon) : rho_(rho), epsilon_(epsilon) {
     enforce(check(rho, epsilon));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho, scalar_type epsilon) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho, Gain<V> epsilon) noexcept {
     return Gains{rho, epsilon}.check();
   }
 
   /// u_k = −ρ·Shape(σ_k, ε), channel by channel.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    const scalar_type rho = rho_;
-    const scalar_type eps = epsilon_;
-    return map_channels(s.sigma,
-                        [rho, eps](scalar_type x) noexcept { return -rho * Shape::shape(x, eps); });
+    const V& sigma = s.sigma;
+    return generate_channels<V>([this, &sigma](int i) noexcept {
+      return -channel(rho_, i) * Shape::shape(channel(sigma, i), channel(epsilon_, i));
+    });
   }
   /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
   /// Stateless: nothing to reset.
   void reset() noexcept {}
 
-  /// ρ, the gain (units of u).
-  [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
-  /// ε, the layer half-width (units of σ).
-  [[nodiscard]] scalar_type epsilon() const noexcept { return epsilon_; }
+  /// ρ, the gain (units of u; one per channel for a vector law).
+  [[nodiscard]] Gain<V> rho() const noexcept { return rho_; }
+  /// ε, the layer half-width (units of σ; one per channel for a vector law).
+  [[nodiscard]] Gain<V> epsilon() const noexcept { return epsilon_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {rho_, epsilon_}; }
@@ -121,8 +123,8 @@ class BoundaryLayer {
   void set_state(const State&) noexcept {}
 
  private:
-  scalar_type rho_;
-  scalar_type epsilon_;
+  Gain<V> rho_;
+  Gain<V> epsilon_;
 };
 
 /// Deduces the scalar type from the gains (saturation shape).

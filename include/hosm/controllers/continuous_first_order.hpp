@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-4`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
@@ -14,7 +15,8 @@
 namespace hosm {
 
 /// u = −ρ·|σ|^½·sign(σ) (eq. 4). With an unknown disturbance |f| ≤ L it only reaches a
-/// boundary layer |σ| ≲ (L/ρ)², whatever T. Stateless. Precondition: ρ > 0. Models ControlLaw.
+/// boundary layer |σ| ≲ (L/ρ)², whatever T. Channel i with its own ρ_i (one per channel, or
+/// one for all). Stateless. Precondition: ρ > 0. Models ControlLaw.
 template <Signal V>
 class ContinuousFirstOrder {
  public:
@@ -25,8 +27,8 @@ class ContinuousFirstOrder {
 
   /// The gain ρ of eq. (4), for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ > 0.
-    scalar_type rho;
+    /// ρ > 0: one per channel, or one for all.
+    Gain<V> rho;
     /// ρ finite and > 0.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::positive("ContinuousFirstOrder", "rho", rho);
@@ -40,23 +42,29 @@ class ContinuousFirstOrder {
   /// From the Gains aggregate; the same precondition.
   explicit ContinuousFirstOrder(const Gains& g) : ContinuousFirstOrder(g.rho) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument).
-  explicit ContinuousFirstOrder(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
+  explicit ContinuousFirstOrder(Gain<V> rho) : rho_(rho) { enforce(check(rho)); }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho) noexcept {
     return Gains{rho}.check();
   }
 
-  /// u_k = −ρ·sig(σ_k)^½.
+  /// u_k = −ρ·sig(σ_k)^½, channel by channel.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return V(-rho_ * sig_half(s.sigma));
+    if constexpr (std::floating_point<V>) {
+      return V(-rho_ * sig_half(s.sigma));
+    } else {
+      const V& sigma = s.sigma;
+      return generate_channels<V>(
+          [this, &sigma](int i) noexcept { return -rho_[i] * sig_half(sigma[i]); });
+    }
   }
   /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
   /// Stateless: nothing to reset.
   void reset() noexcept {}
 
-  /// ρ.
-  [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
+  /// ρ (one per channel for a vector law).
+  [[nodiscard]] Gain<V> rho() const noexcept { return rho_; }
 
   /// The gain now.
   [[nodiscard]] Gains gains() const noexcept { return {rho_}; }
@@ -72,7 +80,7 @@ class ContinuousFirstOrder {
   void set_state(const State&) noexcept {}
 
  private:
-  scalar_type rho_;
+  Gain<V> rho_;
 };
 
 /// Deduces the scalar type from the gain.

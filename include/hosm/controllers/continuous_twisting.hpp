@@ -5,6 +5,7 @@
 /// Equations: `docs/equations.md#continuous-twisting`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
@@ -35,7 +36,8 @@ namespace hosm {
 /// η_{k+1} = clamp(η_k − T·(k3·sign σ_k + k4·sign ŝ_k)), ŝ_k the `Diff` estimate of dσ/dt at t_k
 /// (prior state), then `advance` feeds σ_k to the differentiator. For the relative-degree-one
 /// plant dσ/dt = f + u, use `Integrated<ContinuousTwisting<…>>` (Δ = df/dt, L ≥ sup|d²f/dt²|).
-/// Preconditions: k1, k2 > 0, k3 > k4 > 0. Models ControlLaw.
+/// Channel i with its own k1 … k4 (each one per channel, or one for all).
+/// Preconditions: k1, k2 > 0, k3 > k4 > 0 (on every channel). Models ControlLaw.
 template <Signal V, DerivativeEstimator Diff = LevantDifferentiator<V, 1>,
           class Clamp = NoIntegralClamp>
   requires std::same_as<typename Diff::signal_type, V>
@@ -50,22 +52,26 @@ class ContinuousTwisting {
 
   /// The gains (k1, k2, k3, k4).
   struct Gains {
-    /// Gain on sig(σ)^⅓.
-    scalar_type k1;
-    /// Gain on sig(dσ/dt)^½.
-    scalar_type k2;
-    /// Gain on sign(σ) in dη/dt (k3 > k4).
-    scalar_type k3;
-    /// Gain on sign(dσ/dt) in dη/dt.
-    scalar_type k4;
-    /// k1, k2, k4 finite and > 0, k3 finite and > k4; the error names the first that is not.
+    /// Gain on sig(σ)^⅓: one per channel, or one for all.
+    Gain<V> k1;
+    /// Gain on sig(dσ/dt)^½: one per channel, or one for all.
+    Gain<V> k2;
+    /// Gain on sign(σ) in dη/dt (k3 > k4): one per channel, or one for all.
+    Gain<V> k3;
+    /// Gain on sign(dσ/dt) in dη/dt: one per channel, or one for all.
+    Gain<V> k4;
+    /// k1, k2, k4 finite and > 0, k3 finite and > k4 (channel by channel); the error names the
+    /// first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(
           config::positive("ContinuousTwisting", "k1", k1),
           config::positive("ContinuousTwisting", "k2", k2),
           config::positive("ContinuousTwisting", "k4", k4),
           config::finite("ContinuousTwisting", "k3", k3),
-          config::require(k3 > k4, "ContinuousTwisting", "k3", static_cast<double>(k3), "> k4"));
+          config::each_channel<V>([this](int i) {
+            return config::require(channel(k3, i) > channel(k4, i), "ContinuousTwisting", "k3",
+                                   static_cast<double>(channel(k3, i)), "> k4");
+          }));
     }
     /// Member-by-member comparison.
     bool operator==(const Gains&) const = default;
@@ -80,10 +86,21 @@ class ContinuousTwisting {
     bool operator==(const State&) const = default;
   };
 
-  /// (k1, k2, k3, k4) = (25·L^⅔, 15·L^½, 2.3·L, 1.1·L) for the bound L on |dΔ/dt|.
-  [[nodiscard]] static Gains for_lipschitz(scalar_type L) noexcept {
-    return {scalar_type(25) * std::cbrt(L * L), scalar_type(15) * std::sqrt(L),
-            scalar_type(2.3) * L, scalar_type(1.1) * L};
+  /// (k1, k2, k3, k4) = (25·L^⅔, 15·L^½, 2.3·L, 1.1·L) for the bound L on |dΔ/dt| (one per
+  /// channel, or one for all: channel i's gains from channel i's L).
+  [[nodiscard]] static Gains for_lipschitz(Gain<V> L) noexcept {
+    const auto gain = [&L](auto f) noexcept -> Gain<V> {
+      if constexpr (std::floating_point<V>) {
+        return f(L);
+      } else {
+        return generate_channels<V>([&](int i) noexcept { return f(L[i]); });
+      }
+    };
+    using S = scalar_type;
+    return {gain([](S l) noexcept { return S(25) * std::cbrt(l * l); }),
+            gain([](S l) noexcept { return S(15) * std::sqrt(l); }),
+            gain([](S l) noexcept { return S(2.3) * l; }),
+            gain([](S l) noexcept { return S(1.1) * l; })};
   }
 
   /// Preconditions k1, k2 > 0, k3 > k4 > 0 (else std::invalid_argument); `clamp` limits η.
@@ -104,12 +121,21 @@ class ContinuousTwisting {
   /// u_k = −k1·sig(σ_k)^⅓ − k2·sig(ŝ_k)^½ + η_k, ŝ_k the differentiator's prior estimate.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     const V sd = V(diff_.derivative(1));
-    return V(-g_.k1 * sig_third(s.sigma) - g_.k2 * sig_half(sd) + eta_);
+    const V& sigma = s.sigma;
+    return generate_channels<V>([this, &sigma, &sd](int i) noexcept {
+      return -channel(g_.k1, i) * sig_third(channel(sigma, i)) -
+             channel(g_.k2, i) * sig_half(channel(sd, i)) + channel(eta_, i);
+    });
   }
   /// η_{k+1} = η_k − T·(k3·sign σ_k + k4·sign ŝ_k); feeds σ_k to the differentiator.
   void advance(const Sample<V>& s, const V&) noexcept {
     const V sd = V(diff_.derivative(1));
-    eta_ = clamp_(V(eta_ - s.period * V(g_.k3 * sign(s.sigma) + g_.k4 * sign(sd))));
+    const V& sigma = s.sigma;
+    const scalar_type T = s.period;
+    eta_ = clamp_(generate_channels<V>([this, &sigma, &sd, T](int i) noexcept {
+      return channel(eta_, i) - T * (channel(g_.k3, i) * sign(channel(sigma, i)) +
+                                     channel(g_.k4, i) * sign(channel(sd, i)));
+    }));
     diff_.advance(s.sigma, s.period);
   }
   /// Resets the differentiator; η = 0.

@@ -5,6 +5,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 #include "hosm/core/tuning.hpp"
@@ -17,32 +18,56 @@ namespace hosm {
 
 /// σ_db = 0 when |σ| ≤ width, else σ_db = σ, channel by channel (`docs/equations.md#deadband`, eq. 18
 /// [choice]: a hard deadband, not a shifted one). The paper uses width = 2.5·10⁻⁶.
-/// Precondition: width finite and ≥ 0 (0 is the identity).
-template <std::floating_point S>
+/// Precondition: width finite and ≥ 0 (0 is the identity). `W` is a scalar S (one width for
+/// every channel of any signal of S) or `ChannelGains<V>` (one width per channel of V).
+template <GainType W>
 class Deadband {
  public:
-  /// The scalar type of the width.
-  using scalar_type = S;
+  /// The type of the width: a scalar, or one per channel.
+  using width_type = W;
 
   /// Precondition: width finite and ≥ 0 (else std::invalid_argument).
-  explicit Deadband(S width) : width_(width) { enforce(check(width)); }
+  explicit Deadband(W width) : width_(width) { enforce(check(width)); }
   /// The check of `width` that the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(S width) noexcept {
+  [[nodiscard]] static ConfigStatus check(const W& width) noexcept {
     return config::non_negative("Deadband", "width", width);
   }
 
   /// σ_db: 0 on the channels with |σ| ≤ width, σ on the others.
   template <Signal V>
   [[nodiscard]] V operator()(const V& sigma) const noexcept {
-    const auto w = static_cast<scalar_of<V>>(width_);
-    return map_channels(sigma, [w](auto x) noexcept { return std::fabs(x) <= w ? decltype(x){0} : x; });
+    if constexpr (std::floating_point<W>) {
+      const auto w = static_cast<scalar_of<V>>(width_);
+      return map_channels(sigma,
+                          [w](auto x) noexcept { return std::fabs(x) <= w ? decltype(x){0} : x; });
+    } else {
+      static_assert(std::same_as<V, typename W::signal_type>,
+                    "per-channel widths are for the signal they were given for");
+      return generate_channels<V>([this, &sigma](int i) noexcept {
+        const scalar_of<V> x = channel(sigma, i);
+        return std::fabs(x) <= width_[i] ? scalar_of<V>{0} : x;
+      });
+    }
   }
 
-  /// δ, the half-width, in the units of σ.
-  [[nodiscard]] S width() const noexcept { return width_; }
+  /// Channel i of σ_db from that channel's σ_i: 0 when |σ_i| ≤ the width of channel i.
+  template <std::floating_point S>
+  [[nodiscard]] S channel_value(S x, int i) const noexcept {
+    S w;
+    if constexpr (std::floating_point<W>) {
+      (void)i;
+      w = static_cast<S>(width_);
+    } else {
+      w = width_[i];
+    }
+    return std::fabs(x) <= w ? S{0} : x;
+  }
+
+  /// δ, the half-width, in the units of σ (one per channel for per-channel widths).
+  [[nodiscard]] W width() const noexcept { return width_; }
 
  private:
-  S width_;
+  W width_;
 };
 
 /// Deduces the scalar type from the width.
@@ -60,15 +85,19 @@ class Deadbanded {
   /// The scalar type of one channel.
   using scalar_type = scalar_of<signal_type>;
 
+  /// The deadband's type: its width one per channel, or one for all, for a vector term.
+  using deadband_type = Deadband<Gain<signal_type>>;
+
   /// The gains: the term's and the deadband's half-width δ.
   struct Gains {
     /// The term's gains.
     typename Term::Gains term;
-    /// δ, the deadband's half-width, finite and ≥ 0 (Deadband's `width`).
-    scalar_type width;
+    /// δ, the deadband's half-width, finite and ≥ 0 (Deadband's `width`): one per channel, or
+    /// one for all.
+    Gain<signal_type> width;
     /// The term's check, then δ's; the error names the first bad parameter.
     [[nodiscard]] ConfigStatus check() const noexcept {
-      return config::first_error(term.check(), Deadband<scalar_type>::check(width));
+      return config::first_error(term.check(), deadband_type::check(width));
     }
     /// Member-by-member comparison.
     bool operator==(const Gains&) const = default;
@@ -82,8 +111,12 @@ class Deadbanded {
   };
 
   /// `term` sees σ through `deadband`.
-  Deadbanded(Term term, Deadband<scalar_type> deadband)
-      : term_(std::move(term)), deadband_(deadband) {}
+  Deadbanded(Term term, deadband_type deadband) : term_(std::move(term)), deadband_(deadband) {}
+  /// A vector term behind one width for every channel.
+  template <std::floating_point S>
+    requires(!std::floating_point<signal_type> && std::same_as<S, scalar_type>)
+  Deadbanded(Term term, Deadband<S> deadband)
+      : term_(std::move(term)), deadband_(Gain<signal_type>(deadband.width())) {}
 
   /// The term's output for σ_db.
   [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
@@ -97,13 +130,13 @@ class Deadbanded {
   [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires LawKernel<Term, scalar_type>
   {
-    return term_.output_channel(shaped(s), i);
+    return term_.output_channel(shaped_channel(s, i), i);
   }
   /// Channel i of `advance` (ChannelwiseLaw): the term's kernel on σ_db,i.
   void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires LawKernel<Term, scalar_type>
   {
-    term_.advance_channel(shaped(s), u_applied, i);
+    term_.advance_channel(shaped_channel(s, i), u_applied, i);
   }
 
   /// Resets the term.
@@ -112,7 +145,7 @@ class Deadbanded {
   /// The wrapped term.
   [[nodiscard]] const Term& term() const noexcept { return term_; }
   /// The deadband.
-  [[nodiscard]] const Deadband<scalar_type>& deadband() const noexcept { return deadband_; }
+  [[nodiscard]] const deadband_type& deadband() const noexcept { return deadband_; }
 
   /// The term's gains and δ now.
   [[nodiscard]] Gains gains() const noexcept
@@ -128,7 +161,7 @@ class Deadbanded {
     const ConfigStatus status = g.check();
     if (status.ok()) {
       (void)term_.set_gains(g.term);
-      deadband_ = Deadband<scalar_type>(g.width);
+      deadband_ = deadband_type(g.width);
     }
     return status;
   }
@@ -151,12 +184,17 @@ class Deadbanded {
     return {s.index, s.time, deadband_(s.sigma), s.period};
   }
 
+  [[nodiscard]] Sample<scalar_type> shaped_channel(const Sample<scalar_type>& s,
+                                                  int i) const noexcept {
+    return {s.index, s.time, deadband_.channel_value(s.sigma, i), s.period};
+  }
+
   Term term_;
-  Deadband<scalar_type> deadband_;
+  deadband_type deadband_;
 };
 
 /// Deduces the term type.
-template <class Term, class S>
-Deadbanded(Term, Deadband<S>) -> Deadbanded<Term>;
+template <class Term, class W>
+Deadbanded(Term, Deadband<W>) -> Deadbanded<Term>;
 
 }  // namespace hosm

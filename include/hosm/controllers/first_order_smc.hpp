@@ -7,6 +7,7 @@
 
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -30,7 +31,8 @@ namespace hosm {
 ///   with one, |σ| ≲ T·|f| and u is the (smooth) delayed equivalent control −f̄_{k−1}.
 /// - `ImplicitEulerWithDisturbanceEstimate`: the same projection of (σ_k + T·f̂_k), f̂_k from
 ///   OneStepDisturbanceEstimate: |σ| = O(T²) (see discretization.hpp).
-/// In every case |u_k| ≤ ρ. Stateless except for the estimate. Precondition: ρ > 0.
+/// In every case |u_k| ≤ ρ. Channel i with its own ρ_i (one per channel, or one for all).
+/// Stateless except for the estimate. Precondition: ρ > 0.
 /// Models ControlLaw.
 template <Signal V, Discretization D = ExplicitEuler>
 class FirstOrderSMC {
@@ -44,8 +46,8 @@ class FirstOrderSMC {
 
   /// The switching gain ρ, for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ > 0 (units of u).
-    scalar_type rho;
+    /// ρ > 0 (units of u): one per channel, or one for all.
+    Gain<V> rho;
     /// ρ finite and > 0.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::positive("FirstOrderSMC", "rho", rho);
@@ -65,22 +67,29 @@ class FirstOrderSMC {
   /// From the Gains aggregate; the same precondition.
   explicit FirstOrderSMC(const Gains& g) : FirstOrderSMC(g.rho) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument).
-  explicit FirstOrderSMC(scalar_type rho) : rho_(rho) { enforce(check(rho)); }
+  explicit FirstOrderSMC(Gain<V> rho) : rho_(rho) { enforce(check(rho)); }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho) noexcept {
     return Gains{rho}.check();
   }
 
   /// Explicit: −ρ·sign(σ_k); implicit: the projection −ρ·sat((σ_k + T·f̂_k)/(ρT)), f̂_k = 0 for ImplicitEuler.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     if constexpr (!D::implicit) {
-      return V(-rho_ * sign(s.sigma));
+      if constexpr (std::floating_point<V>) {
+        return V(-rho_ * sign(s.sigma));
+      } else {
+        const V& sigma = s.sigma;
+        return generate_channels<V>(
+            [this, &sigma](int i) noexcept { return -rho_[i] * sign(sigma[i]); });
+      }
     } else {
       const V z = V(s.sigma + s.period * estimate_.estimate(s));
-      const scalar_type band = rho_ * s.period;
-      const scalar_type rho = rho_;
       const scalar_type T = s.period;
-      return map_channels(z, [band, rho, T](scalar_type x) noexcept {
+      return generate_channels<V>([this, &z, T](int i) noexcept {
+        const scalar_type rho = channel(rho_, i);
+        const scalar_type band = rho * T;
+        const scalar_type x = channel(z, i);
         return std::fabs(x) <= band ? -x / T : -rho * sign(x);
       });
     }
@@ -92,8 +101,8 @@ class FirstOrderSMC {
   /// Forgets the one-step estimate's previous sample.
   void reset() noexcept { estimate_.reset(); }
 
-  /// ρ, the switching gain (units of u).
-  [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
+  /// ρ, the switching gain (units of u; one per channel for a vector law).
+  [[nodiscard]] Gain<V> rho() const noexcept { return rho_; }
 
   /// The gain now.
   [[nodiscard]] Gains gains() const noexcept { return {rho_}; }
@@ -110,7 +119,7 @@ class FirstOrderSMC {
   void set_state(const State& s) noexcept { estimate_.set_state(s.estimate); }
 
  private:
-  scalar_type rho_;
+  Gain<V> rho_;
   OneStepDisturbanceEstimate<V, D> estimate_{};
 };
 

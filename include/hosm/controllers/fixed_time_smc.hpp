@@ -6,6 +6,7 @@
 /// Equations: `docs/equations.md#fixed-time-smc`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
@@ -53,16 +54,16 @@ class FixedTimeSMC {
 
   /// The gains and exponents, for `gains()` / `set_gains()`.
   struct Gains {
-    /// k1 > 0, the gain on ⌊σ⌉^α.
-    scalar_type k1;
-    /// k2 > 0, the gain on ⌊σ⌉^β.
-    scalar_type k2;
-    /// k3 ≥ 0, the gain on sign σ (≥ sup|f| for the disturbed case).
-    scalar_type k3;
-    /// α ∈ (0, 1).
-    scalar_type alpha;
-    /// β > 1.
-    scalar_type beta;
+    /// k1 > 0, the gain on ⌊σ⌉^α: one per channel, or one for all.
+    Gain<V> k1;
+    /// k2 > 0, the gain on ⌊σ⌉^β: one per channel, or one for all.
+    Gain<V> k2;
+    /// k3 ≥ 0, the gain on sign σ (≥ sup|f| for the disturbed case): one per channel, or one for all.
+    Gain<V> k3;
+    /// α ∈ (0, 1): one per channel, or one for all.
+    Gain<V> alpha;
+    /// β > 1: one per channel, or one for all.
+    Gain<V> beta;
     /// k1, k2 finite and > 0, k3 finite and ≥ 0, 0 < α < 1, 1 < β < ∞; the error names the
     /// first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
@@ -70,10 +71,16 @@ class FixedTimeSMC {
       return config::first_error(
           config::positive(c, "k1", k1), config::positive(c, "k2", k2),
           config::non_negative(c, "k3", k3),
-          config::require(alpha > scalar_type{0} && alpha < scalar_type{1}, c, "alpha",
-                          static_cast<double>(alpha), "in (0, 1)"),
-          config::require(beta > scalar_type{1} && std::isfinite(beta), c, "beta",
-                          static_cast<double>(beta), "finite and > 1"));
+          config::each_channel<V>([this](int i) {
+            const scalar_type a = channel(alpha, i);
+            return config::require(a > scalar_type{0} && a < scalar_type{1}, c, "alpha",
+                                   static_cast<double>(a), "in (0, 1)");
+          }),
+          config::each_channel<V>([this](int i) {
+            const scalar_type b = channel(beta, i);
+            return config::require(b > scalar_type{1} && std::isfinite(b), c, "beta",
+                                   static_cast<double>(b), "finite and > 1");
+          }));
     }
     /// Member-by-member comparison.
     bool operator==(const Gains&) const = default;
@@ -84,22 +91,25 @@ class FixedTimeSMC {
   /// From the Gains aggregate; the same preconditions.
   explicit FixedTimeSMC(const Gains& g) : g_(g) { enforce(g_.check()); }
   /// Preconditions as in `Gains::check` (else std::invalid_argument naming the parameter).
-  FixedTimeSMC(scalar_type k1, scalar_type k2, scalar_type k3, scalar_type alpha,
-               scalar_type beta)
+  FixedTimeSMC(Gain<V> k1, Gain<V> k2, Gain<V> k3, Gain<V> alpha,
+               Gain<V> beta)
       : g_{k1, k2, k3, alpha, beta} {
     enforce(g_.check());
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type k1, scalar_type k2, scalar_type k3,
-                                          scalar_type alpha, scalar_type beta) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> k1, Gain<V> k2, Gain<V> k3,
+                                          Gain<V> alpha, Gain<V> beta) noexcept {
     return Gains{k1, k2, k3, alpha, beta}.check();
   }
 
   /// u_k = −k1·⌊σ_k⌉^α − k2·⌊σ_k⌉^β − k3·sign(σ_k), channel by channel.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    const Gains g = g_;
-    return map_channels(s.sigma, [g](scalar_type x) noexcept {
-      return -g.k1 * sig(x, g.alpha) - g.k2 * sig(x, g.beta) - g.k3 * sign(x);
+    const Gains& g = g_;
+    const V& sigma = s.sigma;
+    return generate_channels<V>([&g, &sigma](int i) noexcept {
+      const scalar_type x = channel(sigma, i);
+      return -channel(g.k1, i) * sig(x, channel(g.alpha, i)) -
+             channel(g.k2, i) * sig(x, channel(g.beta, i)) - channel(g.k3, i) * sign(x);
     });
   }
   /// Stateless: nothing to advance.
@@ -108,27 +118,51 @@ class FixedTimeSMC {
   void reset() noexcept {}
 
   /// T_max = 1/(k1(1 − α)) + 1/(k2(β − 1)) [s], Polyakov 2012, Lemma 1: σ = 0 from every
-  /// σ(0) within it (continuous time, |f| ≤ k3).
+  /// σ(0) within it (continuous time, |f| ≤ k3). For per-channel gains, the worst (largest)
+  /// channel's.
   [[nodiscard]] scalar_type settling_time_bound() const noexcept {
-    return scalar_type{1} / (g_.k1 * (scalar_type{1} - g_.alpha)) +
-           scalar_type{1} / (g_.k2 * (g_.beta - scalar_type{1}));
+    return worst_channel([this](int i) noexcept { return settling_time_bound(i); });
+  }
+  /// T_max of channel i, from channel i's gains.
+  [[nodiscard]] scalar_type settling_time_bound(int i) const noexcept {
+    return scalar_type{1} / (channel(g_.k1, i) * (scalar_type{1} - channel(g_.alpha, i))) +
+           scalar_type{1} / (channel(g_.k2, i) * (channel(g_.beta, i) - scalar_type{1}));
   }
   /// π·μ/(2√(k1k2)) [s] when α = 1 − 1/μ and β = 1 + 1/μ (α + β = 2 to within 1e−6 relative),
   /// the exact supremum of the settling time over σ(0) (k3 = 0, f = 0; Parsegov, Polyakov &
   /// Shcherbakov 2012); NaN for other exponents.
+  /// For per-channel gains, the worst (largest) channel's, NaN when any channel's is.
   [[nodiscard]] scalar_type symmetric_settling_time_bound() const noexcept {
-    const scalar_type mu = scalar_type{1} / (g_.beta - scalar_type{1});
+    return worst_channel([this](int i) noexcept { return symmetric_settling_time_bound(i); });
+  }
+  /// The same for channel i, from channel i's gains.
+  [[nodiscard]] scalar_type symmetric_settling_time_bound(int i) const noexcept {
+    const scalar_type alpha = channel(g_.alpha, i);
+    const scalar_type beta = channel(g_.beta, i);
+    const scalar_type mu = scalar_type{1} / (beta - scalar_type{1});
     const bool symmetric =
-        std::fabs(g_.alpha + g_.beta - scalar_type{2}) <= scalar_type(1e-6) * scalar_type{2};
+        std::fabs(alpha + beta - scalar_type{2}) <= scalar_type(1e-6) * scalar_type{2};
     const scalar_type pi = scalar_type(3.14159265358979323846);
-    return symmetric ? pi * mu / (scalar_type{2} * std::sqrt(g_.k1 * g_.k2))
+    const scalar_type k1k2 = channel(g_.k1, i) * channel(g_.k2, i);
+    return symmetric ? pi * mu / (scalar_type{2} * std::sqrt(k1k2))
                      : std::numeric_limits<scalar_type>::quiet_NaN();
   }
   /// (2/(k2·T))^{1/(β−1)}: beyond this |σ| the β term alone makes the explicit sampled map
   /// σ ↦ σ − T·k2·⌊σ⌉^β grow (|σ_{k+1}| > |σ_k|), so from |σ0| above it the sampled loop at
   /// period T diverges; below (1/(k2·T))^{1/(β−1)} the β term does not overshoot 0.
+  /// For per-channel gains, the worst (smallest) channel's.
   [[nodiscard]] scalar_type sampled_escape_radius(scalar_type T) const noexcept {
-    return std::pow(scalar_type{2} / (g_.k2 * T), scalar_type{1} / (g_.beta - scalar_type{1}));
+    scalar_type worst = sampled_escape_radius(T, 0);
+    for (int i = 1; i < channels_of<V>; ++i) {
+      const scalar_type r = sampled_escape_radius(T, i);
+      worst = r < worst ? r : worst;
+    }
+    return worst;
+  }
+  /// The escape radius of channel i, from channel i's gains.
+  [[nodiscard]] scalar_type sampled_escape_radius(scalar_type T, int i) const noexcept {
+    return std::pow(scalar_type{2} / (channel(g_.k2, i) * T),
+                    scalar_type{1} / (channel(g_.beta, i) - scalar_type{1}));
   }
 
   /// The gains now.
@@ -146,6 +180,17 @@ class FixedTimeSMC {
   void set_state(const State&) noexcept {}
 
  private:
+  /// The largest bound(i) over the channels, NaN when any is NaN (bound(0) for a scalar).
+  template <class F>
+  [[nodiscard]] static scalar_type worst_channel(F&& bound) noexcept {
+    scalar_type worst = bound(0);
+    for (int i = 1; i < channels_of<V>; ++i) {
+      const scalar_type b = bound(i);
+      worst = (std::isnan(b) || b > worst) ? b : worst;
+    }
+    return worst;
+  }
+
   Gains g_;
 };
 

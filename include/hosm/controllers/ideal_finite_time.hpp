@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-3`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
@@ -28,8 +29,8 @@ class IdealFiniteTime {
 
   /// The gain ρ of eq. (3), for `gains()` / `set_gains()` (the known f is not a gain).
   struct Gains {
-    /// ρ > 0.
-    scalar_type rho;
+    /// ρ > 0: one per channel, or one for all.
+    Gain<V> rho;
     /// ρ finite and > 0.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::positive("IdealFiniteTime", "rho", rho);
@@ -44,17 +45,21 @@ class IdealFiniteTime {
   IdealFiniteTime(const Gains& g, KnownDisturbance f)
       : IdealFiniteTime(g.rho, std::move(f)) {}
   /// Precondition: ρ finite and > 0 (else std::invalid_argument); `f` the known disturbance.
-  IdealFiniteTime(scalar_type rho, KnownDisturbance f) : rho_(rho), f_(std::move(f)) {
+  IdealFiniteTime(Gain<V> rho, KnownDisturbance f) : rho_(rho), f_(std::move(f)) {
     enforce(check(rho, f_));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho, const KnownDisturbance&) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho, const KnownDisturbance&) noexcept {
     return Gains{rho}.check();
   }
 
   /// u_k = −f(σ_k, t_k) − ρ·sig(σ_k)^½.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return V(-f_(s.sigma, s.time) - rho_ * sig_half(s.sigma));
+    const V f = V(f_(s.sigma, s.time));
+    const V& sigma = s.sigma;
+    return generate_channels<V>([this, &f, &sigma](int i) noexcept {
+      return -channel(f, i) - channel(rho_, i) * sig_half(channel(sigma, i));
+    });
   }
   /// Stateless: nothing to advance.
   void advance(const Sample<V>&, const V&) noexcept {}
@@ -62,7 +67,7 @@ class IdealFiniteTime {
   void reset() noexcept {}
 
   /// ρ.
-  [[nodiscard]] scalar_type rho() const noexcept { return rho_; }
+  [[nodiscard]] Gain<V> rho() const noexcept { return rho_; }
 
   /// The gain now.
   [[nodiscard]] Gains gains() const noexcept { return {rho_}; }
@@ -78,7 +83,7 @@ class IdealFiniteTime {
   void set_state(const State&) noexcept {}
 
  private:
-  scalar_type rho_;
+  Gain<V> rho_;
   KnownDisturbance f_;
 };
 

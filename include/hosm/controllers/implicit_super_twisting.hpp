@@ -8,6 +8,7 @@
 #include "hosm/controllers/discretization.hpp"
 #include "hosm/controllers/super_twisting.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
@@ -57,6 +58,7 @@ template <std::floating_point S>
 /// |σ| ≈ T·|f| (O(T)). `D` = ImplicitEulerWithDisturbanceEstimate: f̂_k from
 /// OneStepDisturbanceEstimate and |σ| = O(T²) when |df/dt| < ρ0 (discretization.hpp).
 /// Same gains and same meaning of w as `SuperTwisting`; `Clamp` limits w.
+/// Channel i with its own ρ1, ρ0 (each one per channel, or one for all).
 /// Preconditions: ρ1, ρ0 > 0. Models ControlLaw.
 template <Signal V, class Clamp = NoIntegralClamp, Discretization D = ImplicitEuler>
   requires(D::implicit)
@@ -71,10 +73,10 @@ class ImplicitSuperTwisting {
 
   /// The gains (ρ1, ρ0), the same as SuperTwisting's, for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ1 > 0, the gain on sig(σ)^½.
-    scalar_type rho1;
-    /// ρ0 > 0, the gain on the integral of the sign.
-    scalar_type rho0;
+    /// ρ1 > 0, the gain on sig(σ)^½: one per channel, or one for all.
+    Gain<V> rho1;
+    /// ρ0 > 0, the gain on the integral of the sign: one per channel, or one for all.
+    Gain<V> rho0;
     /// ρ1, ρ0 finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("ImplicitSuperTwisting", "rho1", rho1),
@@ -97,12 +99,12 @@ class ImplicitSuperTwisting {
   explicit ImplicitSuperTwisting(const Gains& g, Clamp clamp = Clamp{})
       : ImplicitSuperTwisting(g.rho1, g.rho0, clamp) {}
   /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
-  ImplicitSuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
+  ImplicitSuperTwisting(Gain<V> rho1, Gain<V> rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho1, Gain<V> rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(Gains{rho1, rho0}.check(), clamp.check());
   }
@@ -110,7 +112,10 @@ class ImplicitSuperTwisting {
   /// u_k = −ρ1·sig(σ̃_{k+1})^½ − ρ0·w_{k+1}, from the implicit solve at sample k.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
     const Solution x = solve(s);
-    return V(-rho1_ * sig_half(x.sigma_next) - rho0_ * x.w_next);
+    return generate_channels<V>([this, &x](int i) noexcept {
+      return -channel(rho1_, i) * sig_half(channel(x.sigma_next, i)) -
+             channel(rho0_, i) * channel(x.w_next, i);
+    });
   }
 
   /// w_{k+1} from the implicit solve; the one-step estimate (if any) records σ_k and u_applied.
@@ -132,9 +137,9 @@ class ImplicitSuperTwisting {
   /// w = ∫s dτ, the integral state (v = −ρ0·w).
   [[nodiscard]] const V& integral() const noexcept { return w_; }
   /// ρ1, the gain on sig(σ)^½.
-  [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+  [[nodiscard]] Gain<V> rho1() const noexcept { return rho1_; }
   /// ρ0, the gain on the integral of the sign.
-  [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
+  [[nodiscard]] Gain<V> rho0() const noexcept { return rho0_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {rho1_, rho0_}; }
@@ -165,10 +170,15 @@ class ImplicitSuperTwisting {
   /// z = σ_k + T·(f̂_k + v_k), v_k = −ρ0·w_k; then the closed-form step per channel.
   [[nodiscard]] Solution solve(const Sample<V>& s) const noexcept {
     const scalar_type T = s.period;
-    const V z = V(s.sigma + T * V(estimate_.estimate(s) - rho0_ * w_));
+    const V f_hat = V(estimate_.estimate(s));
+    const V z = generate_channels<V>([&](int i) noexcept {
+      return channel(s.sigma, i) +
+             T * (channel(f_hat, i) - channel(rho0_, i) * channel(w_, i));
+    });
     Solution x{zero_signal<V>(), w_};
     for (int i = 0; i < channels_of<V>; ++i) {
-      const auto step = solve_implicit_super_twisting(channel(z, i), T, rho1_, rho0_);
+      const auto step =
+          solve_implicit_super_twisting(channel(z, i), T, channel(rho1_, i), channel(rho0_, i));
       channel(x.sigma_next, i) = step.sigma_next;
       channel(x.w_next, i) += T * step.selection;
     }
@@ -176,8 +186,8 @@ class ImplicitSuperTwisting {
     return x;
   }
 
-  scalar_type rho1_;
-  scalar_type rho0_;
+  Gain<V> rho1_;
+  Gain<V> rho0_;
   Clamp clamp_;
   V w_ = zero_signal<V>();
   OneStepDisturbanceEstimate<V, D> estimate_{};

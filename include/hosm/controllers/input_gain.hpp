@@ -167,7 +167,7 @@ class InputGain {
       for (int i = 0; i < channels_of<signal_type>; ++i) {
         const auto v = static_cast<double>(b[i]);
         if (!(std::isfinite(v) && v != 0.0))
-          return {"InputGain", "b", v, "finite and nonzero on every channel (diagonal b)"};
+          return {"InputGain", "b", v, "finite and nonzero on every channel (diagonal b)", i};
       }
       return config::ok;
     } else {

@@ -6,6 +6,7 @@
 /// Equations: `docs/equations.md#integral-law`, `docs/equations.md#anti-windup`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
@@ -15,19 +16,22 @@
 
 namespace hosm {
 
-/// A shape of the integral law family: `Shape::scalar_type` S, a `Shape::Gains` aggregate
-/// with `check()` and `==`, the gains `Shape::k1(g)`, `Shape::k2(g)` and the channel
-/// functions `Shape::phi1(g, σ)`, `Shape::phi2(g, σ)` of one channel.
+/// A shape of the integral law family on the signal `Shape::signal_type` V (scalar type
+/// `Shape::scalar_type` S): a `Shape::Gains` aggregate with `check()` and `==` (its gains one
+/// per channel, or one for all: `Gain<V>`), the gains of channel i `Shape::k1(g, i)`,
+/// `Shape::k2(g, i)` and the functions of channel i `Shape::phi1(g, i, σ_i)`,
+/// `Shape::phi2(g, i, σ_i)`.
 template <class Shape>
 concept IntegralLawShape =
-    std::floating_point<typename Shape::scalar_type> &&
+    Signal<typename Shape::signal_type> &&
+    std::same_as<typename Shape::scalar_type, scalar_of<typename Shape::signal_type>> &&
     std::equality_comparable<typename Shape::Gains> &&
-    requires(const typename Shape::Gains& g, typename Shape::scalar_type x) {
+    requires(const typename Shape::Gains& g, int i, typename Shape::scalar_type x) {
       { g.check() } -> std::same_as<ConfigStatus>;
-      { Shape::k1(g) } -> std::same_as<typename Shape::scalar_type>;
-      { Shape::k2(g) } -> std::same_as<typename Shape::scalar_type>;
-      { Shape::phi1(g, x) } -> std::same_as<typename Shape::scalar_type>;
-      { Shape::phi2(g, x) } -> std::same_as<typename Shape::scalar_type>;
+      { Shape::k1(g, i) } -> std::same_as<typename Shape::scalar_type>;
+      { Shape::k2(g, i) } -> std::same_as<typename Shape::scalar_type>;
+      { Shape::phi1(g, i, x) } -> std::same_as<typename Shape::scalar_type>;
+      { Shape::phi2(g, i, x) } -> std::same_as<typename Shape::scalar_type>;
     };
 
 /// The integral law u = −k1·φ1(σ) − k2·∫φ2(σ)dτ, channel by channel, forward Euler at T:
@@ -36,9 +40,10 @@ concept IntegralLawShape =
 /// SmoothPIShape (eq. 7: φ1 = ⌊σ⌉^½, φ2 = ⌊σ⌉^⅓), SuperTwistingShape (eq. 6: φ2 = sign σ),
 /// GeneralizedSuperTwistingShape (Moreno 2009). `Clamp` limits I (anti-windup); after each
 /// update a subnormal I is flushed to ±0 (apply_clamp). Preconditions: `Gains::check()` and
-/// `Clamp::check()` pass. Models ControlLaw, ChannelwiseLaw, Tunable and Restorable.
+/// `Clamp::check()` pass. Channel i uses the gains of channel i (one per channel, or one for
+/// all). Models ControlLaw, ChannelwiseLaw, Tunable and Restorable.
 template <Signal V, IntegralLawShape Shape, class Clamp = NoIntegralClamp>
-  requires std::same_as<typename Shape::scalar_type, scalar_of<V>>
+  requires std::same_as<typename Shape::signal_type, V>
 class IntegralLaw {
  public:
   /// The signal type: a scalar or a fixed-size Eigen vector, one channel per row.
@@ -79,12 +84,12 @@ class IntegralLaw {
 
   /// Channel i of `output` (ChannelwiseLaw): −k1·φ1(σ_i) − k2·I_i.
   [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
-    return -Shape::k1(gains_) * Shape::phi1(gains_, s.sigma) -
-           Shape::k2(gains_) * channel(integral_, i);
+    return -Shape::k1(gains_, i) * Shape::phi1(gains_, i, s.sigma) -
+           Shape::k2(gains_, i) * channel(integral_, i);
   }
   /// Channel i of `advance`: I_i += T·φ2(σ_i), then the clamp.
   void advance_channel(const Sample<scalar_type>& s, scalar_type, int i) noexcept {
-    scalar_type integral = channel(integral_, i) + s.period * Shape::phi2(gains_, s.sigma);
+    scalar_type integral = channel(integral_, i) + s.period * Shape::phi2(gains_, i, s.sigma);
     apply_clamp(clamp_, integral);
     channel(integral_, i) = integral;
   }

@@ -5,6 +5,7 @@
 /// Equations: `docs/equations.md#linear-term`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/no_state.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -13,7 +14,8 @@
 
 namespace hosm {
 
-/// u = −k·σ. Stateless. Precondition: k finite and > 0. Models ControlLaw.
+/// u = −k·σ, channel i with its own k_i (one per channel, or one for all). Stateless.
+/// Precondition: k finite and > 0 (on every channel). Models ControlLaw.
 template <Signal V>
 class Linear {
  public:
@@ -24,8 +26,8 @@ class Linear {
 
   /// The gain k, for `gains()` / `set_gains()`.
   struct Gains {
-    /// k > 0.
-    scalar_type k;
+    /// k > 0: one per channel, or one for all.
+    Gain<V> k;
     /// k finite and > 0.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::positive("Linear", "k", k);
@@ -38,10 +40,11 @@ class Linear {
 
   /// From the Gains aggregate; the same precondition.
   explicit Linear(const Gains& g) : Linear(g.k) {}
-  /// Precondition: k finite and > 0 (else std::invalid_argument).
-  explicit Linear(scalar_type k) : k_(k) { enforce(check(k)); }
+  /// Precondition: k finite and > 0 (else std::invalid_argument); one per channel, or one for
+  /// all (`Linear<Eigen::Vector3d>{10.0}`).
+  explicit Linear(Gain<V> k) : k_(k) { enforce(check(k)); }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type k) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> k) noexcept {
     return Gains{k}.check();
   }
 
@@ -53,16 +56,16 @@ class Linear {
   void advance(const Sample<V>&, const V&) noexcept {}
 
   /// Channel i of `output` (ChannelwiseLaw).
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int) const noexcept {
-    return -k_ * s.sigma;
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
+    return -channel(k_, i) * s.sigma;
   }
   /// Stateless: nothing to advance.
   void advance_channel(const Sample<scalar_type>&, scalar_type, int) noexcept {}
   /// Stateless: nothing to reset.
   void reset() noexcept {}
 
-  /// k.
-  [[nodiscard]] scalar_type gain() const noexcept { return k_; }
+  /// k (one per channel for a vector law).
+  [[nodiscard]] Gain<V> gain() const noexcept { return k_; }
 
   /// The gain now.
   [[nodiscard]] Gains gains() const noexcept { return {k_}; }
@@ -78,7 +81,7 @@ class Linear {
   void set_state(const State&) noexcept {}
 
  private:
-  scalar_type k_;
+  Gain<V> k_;
 };
 
 /// Deduces the scalar type from the gain.

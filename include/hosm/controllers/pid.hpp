@@ -6,6 +6,7 @@
 /// Equations: `docs/equations.md#pid`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -60,8 +61,8 @@ inline constexpr bool is_back_calculation<BackCalculation<S>> = true;
 /// needs u_applied to be this PID's own output after the saturation, i.e. the PID as the
 /// whole law; inside a `LawSum` use clamping.
 ///
-/// Preconditions: k_p > 0, k_i ≥ 0, k_d ≥ 0, N > 0, all finite. Channels are independent
-/// (every channel has the same gains). Allocation-free, the same cost for every σ. Models
+/// Preconditions: k_p > 0, k_i ≥ 0, k_d ≥ 0, N > 0, all finite. Channels are independent;
+/// channel i has its own gains (each one per channel, or one for all). Allocation-free, the same cost for every σ. Models
 /// ChannelwiseLaw.
 template <Signal V, class AntiWindup = NoIntegralClamp>
 class PID {
@@ -76,14 +77,15 @@ class PID {
   /// The gains (k_p, k_i, k_d, N), for `gains()` / `set_gains()`; the anti-windup policy is
   /// fixed at construction, like the integral clamps of the other laws.
   struct Gains {
-    /// k_p > 0, the proportional gain.
-    scalar_type kp;
-    /// k_i ≥ 0, the integral gain [1/s].
-    scalar_type ki;
-    /// k_d ≥ 0, the derivative gain [s].
-    scalar_type kd;
-    /// N > 0, the derivative filter's bandwidth factor (T_f = k_d/(N·k_p)).
-    scalar_type derivative_filter_n;
+    /// k_p > 0, the proportional gain: one per channel, or one for all.
+    Gain<V> kp;
+    /// k_i ≥ 0, the integral gain [1/s]: one per channel, or one for all.
+    Gain<V> ki;
+    /// k_d ≥ 0, the derivative gain [s]: one per channel, or one for all.
+    Gain<V> kd;
+    /// N > 0, the derivative filter's bandwidth factor (T_f = k_d/(N·k_p)): one per channel,
+    /// or one for all.
+    Gain<V> derivative_filter_n;
     /// k_p finite and > 0, k_i and k_d finite and ≥ 0, N finite and > 0; the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("PID", "kp", kp),
@@ -113,17 +115,17 @@ class PID {
   explicit PID(const Gains& g, AntiWindup anti_windup = AntiWindup{})
       : PID(g.kp, g.ki, g.kd, g.derivative_filter_n, anti_windup) {}
   /// Preconditions as in `check` (else std::invalid_argument naming the parameter).
-  PID(scalar_type kp, scalar_type ki, scalar_type kd, scalar_type derivative_filter_n,
+  PID(Gain<V> kp, Gain<V> ki, Gain<V> kd, Gain<V> derivative_filter_n,
       AntiWindup anti_windup = AntiWindup{})
       : kp_(kp), ki_(ki), kd_(kd), n_(derivative_filter_n), anti_windup_(anti_windup) {
     enforce(check(kp, ki, kd, derivative_filter_n, anti_windup));
-    tf_ = kd_ / (n_ * kp_);
+    tf_ = filter_time(kp_, kd_, n_);
   }
 
   /// The check the constructor enforces, without throwing (for try_make): the gains' check,
   /// then the anti-windup policy's own.
-  [[nodiscard]] static ConfigStatus check(scalar_type kp, scalar_type ki, scalar_type kd,
-                                          scalar_type derivative_filter_n,
+  [[nodiscard]] static ConfigStatus check(Gain<V> kp, Gain<V> ki, Gain<V> kd,
+                                          Gain<V> derivative_filter_n,
                                           const AntiWindup& anti_windup = AntiWindup{}) noexcept {
     return config::first_error(Gains{kp, ki, kd, derivative_filter_n}.check(),
                                anti_windup.check());
@@ -138,20 +140,20 @@ class PID {
 
   /// Channel i of `output` (ChannelwiseLaw).
   [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i) const noexcept {
-    return -kp_ * s.sigma + channel(integral_, i) + derivative(s, i);
+    return -channel(kp_, i) * s.sigma + channel(integral_, i) + derivative(s, i);
   }
   /// Channel i of `advance`.
   void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i) noexcept {
     const scalar_type d = derivative(s, i);
     scalar_type integral = channel(integral_, i);
     if constexpr (detail::is_back_calculation<AntiWindup>) {
-      const scalar_type v = -kp_ * s.sigma + integral + d;
-      integral = integral + (-ki_ * s.period) * s.sigma +
+      const scalar_type v = -channel(kp_, i) * s.sigma + integral + d;
+      integral = integral + (-channel(ki_, i) * s.period) * s.sigma +
                  (s.period / anti_windup_.tracking_time) * (u_applied - v);
       apply_clamp(NoIntegralClamp{}, integral);  // the subnormal flush only
     } else {
       static_cast<void>(u_applied);
-      integral = integral + (-ki_ * s.period) * s.sigma;
+      integral = integral + (-channel(ki_, i) * s.period) * s.sigma;
       apply_clamp(anti_windup_, integral);
     }
     channel(integral_, i) = integral;
@@ -171,16 +173,17 @@ class PID {
   [[nodiscard]] const V& integral() const noexcept { return integral_; }
   /// D_{k−1}, the filtered derivative term of the last advanced sample (in units of u).
   [[nodiscard]] const V& derivative_term() const noexcept { return derivative_; }
-  /// k_p.
-  [[nodiscard]] scalar_type kp() const noexcept { return kp_; }
-  /// k_i.
-  [[nodiscard]] scalar_type ki() const noexcept { return ki_; }
-  /// k_d.
-  [[nodiscard]] scalar_type kd() const noexcept { return kd_; }
-  /// N, the derivative filter's bandwidth factor.
-  [[nodiscard]] scalar_type derivative_filter_n() const noexcept { return n_; }
-  /// T_f = k_d/(N·k_p), the derivative filter's time constant [s].
-  [[nodiscard]] scalar_type filter_time_constant() const noexcept { return tf_; }
+  /// k_p (one per channel for a vector law).
+  [[nodiscard]] Gain<V> kp() const noexcept { return kp_; }
+  /// k_i (one per channel for a vector law).
+  [[nodiscard]] Gain<V> ki() const noexcept { return ki_; }
+  /// k_d (one per channel for a vector law).
+  [[nodiscard]] Gain<V> kd() const noexcept { return kd_; }
+  /// N, the derivative filter's bandwidth factor (one per channel for a vector law).
+  [[nodiscard]] Gain<V> derivative_filter_n() const noexcept { return n_; }
+  /// T_f = k_d/(N·k_p), the derivative filter's time constant [s] (per channel for a vector
+  /// law).
+  [[nodiscard]] Gain<V> filter_time_constant() const noexcept { return tf_; }
   /// The anti-windup policy.
   [[nodiscard]] const AntiWindup& anti_windup() const noexcept { return anti_windup_; }
 
@@ -196,7 +199,7 @@ class PID {
       ki_ = g.ki;
       kd_ = g.kd;
       n_ = g.derivative_filter_n;
-      tf_ = kd_ / (n_ * kp_);
+      tf_ = filter_time(kp_, kd_, n_);
     }
     return status;
   }
@@ -216,18 +219,29 @@ class PID {
   /// D_k of channel i from D_{k−1} and σ_k − σ_{k−1} (σ_{k−1} = σ_k at a first sample: the
   /// mask primed_ is 0 there and 1 after, a select by arithmetic, the same cost either way).
   [[nodiscard]] scalar_type derivative(const Sample<scalar_type>& s, int i) const noexcept {
-    const scalar_type denominator = tf_ + s.period;
+    const scalar_type tf = channel(tf_, i);
+    const scalar_type denominator = tf + s.period;
     const scalar_type primed = channel(primed_, i);
     const scalar_type difference = primed * (s.sigma - channel(sigma_prev_, i));
-    return (tf_ / denominator) * channel(derivative_, i) - (kd_ / denominator) * difference;
+    return (tf / denominator) * channel(derivative_, i) -
+           (channel(kd_, i) / denominator) * difference;
+  }
+  /// T_f = k_d/(N·k_p), channel by channel.
+  [[nodiscard]] static Gain<V> filter_time(const Gain<V>& kp, const Gain<V>& kd,
+                                           const Gain<V>& n) noexcept {
+    if constexpr (std::floating_point<V>) {
+      return kd / (n * kp);
+    } else {
+      return generate_channels<V>([&](int i) noexcept { return kd[i] / (n[i] * kp[i]); });
+    }
   }
 
-  scalar_type kp_;
-  scalar_type ki_;
-  scalar_type kd_;
-  scalar_type n_;
+  Gain<V> kp_;
+  Gain<V> ki_;
+  Gain<V> kd_;
+  Gain<V> n_;
   AntiWindup anti_windup_;
-  scalar_type tf_{0};
+  Gain<V> tf_{};
   V integral_ = zero_signal<V>();
   V derivative_ = zero_signal<V>();
   V sigma_prev_ = zero_signal<V>();

@@ -18,8 +18,10 @@
 #include "hosm/controllers/linear.hpp"
 #include "hosm/controllers/sampled_controller.hpp"
 #include "hosm/controllers/sum.hpp"
+#include "hosm/core/gain.hpp"
 
 #include <cstddef>
+#include <concepts>
 #include <cstdio>
 #include <string>
 #include <tuple>
@@ -46,29 +48,46 @@ inline std::string gain_text(double v) {
 template <class Term>
 void stability_findings(const Term&, double, StabilityReport&) {}  // no known condition
 
+/// Linear: per channel (a vector law's k_i checked on each channel; a finding names the
+/// channel, "Linear gain k (channel 2) = ...", a scalar law's does not).
 template <Signal V>
 void stability_findings(const Linear<V>& term, double T, StabilityReport& r) {
-  const double kT = static_cast<double>(term.gain()) * T;
-  if (kT >= 2.0) {
-    r.warnings.push_back("Linear gain k = " + gain_text(static_cast<double>(term.gain())) +
-                         " at T = " + gain_text(T) + " s gives k*T = " + gain_text(kT) +
-                         " >= 2: the sampled loop sigma_{k+1} = (1 - k*T)*sigma_k is unstable");
-  } else if (kT >= 1.0) {
-    r.warnings.push_back("Linear gain k = " + gain_text(static_cast<double>(term.gain())) +
-                         " at T = " + gain_text(T) + " s gives k*T = " + gain_text(kT) +
-                         " >= 1: the sampled loop overshoots zero every sample (stable only "
-                         "below 2)");
-  }
+  const Gain<V> gain = term.gain();
+  for_each_channel<V>([&](int i) {
+    const double k = static_cast<double>(channel(gain, i));
+    const double kT = k * T;
+    const std::string name =
+        std::floating_point<V> ? std::string("Linear gain k")
+                               : "Linear gain k (channel " + std::to_string(i) + ")";
+    if (kT >= 2.0) {
+      r.warnings.push_back(name + " = " + gain_text(k) + " at T = " + gain_text(T) +
+                           " s gives k*T = " + gain_text(kT) +
+                           " >= 2: the sampled loop sigma_{k+1} = (1 - k*T)*sigma_k is unstable");
+    } else if (kT >= 1.0) {
+      r.warnings.push_back(name + " = " + gain_text(k) + " at T = " + gain_text(T) +
+                           " s gives k*T = " + gain_text(kT) +
+                           " >= 1: the sampled loop overshoots zero every sample (stable only "
+                           "below 2)");
+    }
+  });
 }
 
+/// FixedTimeSMC: per channel (a vector law's finding names the channel, a scalar law's not).
 template <Signal V>
 void stability_findings(const FixedTimeSMC<V>& term, double T, StabilityReport& r) {
   const auto g = term.gains();
-  const double radius = static_cast<double>(term.sampled_escape_radius(static_cast<scalar_of<V>>(T)));
-  r.warnings.push_back("FixedTimeSMC k2 = " + gain_text(static_cast<double>(g.k2)) + ", beta = " +
-                       gain_text(static_cast<double>(g.beta)) + " at T = " + gain_text(T) +
-                       " s: the sampled loop diverges from |sigma0| > (2/(k2*T))^(1/(beta-1)) = " +
-                       gain_text(radius) + "; its settling-time bound holds only below that");
+  for_each_channel<V>([&](int i) {
+    const double radius =
+        static_cast<double>(term.sampled_escape_radius(static_cast<scalar_of<V>>(T), i));
+    const std::string where =
+        std::floating_point<V> ? std::string() : " (channel " + std::to_string(i) + ")";
+    r.warnings.push_back("FixedTimeSMC" + where + " k2 = " +
+                         gain_text(static_cast<double>(channel(g.k2, i))) + ", beta = " +
+                         gain_text(static_cast<double>(channel(g.beta, i))) + " at T = " +
+                         gain_text(T) +
+                         " s: the sampled loop diverges from |sigma0| > (2/(k2*T))^(1/(beta-1)) = " +
+                         gain_text(radius) + "; its settling-time bound holds only below that");
+  });
 }
 
 template <ControlLaw Term>

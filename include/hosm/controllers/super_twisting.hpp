@@ -7,6 +7,7 @@
 
 #include "hosm/controllers/integral_law.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -16,17 +17,19 @@
 namespace hosm {
 
 /// The shape of eq. (6) in the integral law family: k1 = ρ1, k2 = ρ0, φ1(σ) = ⌊σ⌉^½,
-/// φ2(σ) = sign σ.
-template <std::floating_point S>
+/// φ2(σ) = sign σ, on the signal V.
+template <Signal V>
 struct SuperTwistingShape {
+  /// The signal type.
+  using signal_type = V;
   /// The scalar type of one channel.
-  using scalar_type = S;
+  using scalar_type = scalar_of<V>;
   /// The gains (ρ1, ρ0) of eq. (6), for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ1 > 0, the gain on sig(σ)^½.
-    S rho1;
-    /// ρ0 > 0, the gain on ∫sign(σ)dτ.
-    S rho0;
+    /// ρ1 > 0, the gain on sig(σ)^½: one per channel, or one for all.
+    Gain<V> rho1;
+    /// ρ0 > 0, the gain on ∫sign(σ)dτ: one per channel, or one for all.
+    Gain<V> rho0;
     /// ρ1, ρ0 finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("SuperTwisting", "rho1", rho1),
@@ -35,16 +38,16 @@ struct SuperTwistingShape {
     /// Member-by-member comparison.
     bool operator==(const Gains&) const = default;
   };
-  /// k1 = ρ1.
-  [[nodiscard]] static S k1(const Gains& g) noexcept { return g.rho1; }
-  /// k2 = ρ0.
-  [[nodiscard]] static S k2(const Gains& g) noexcept { return g.rho0; }
+  /// k1 = ρ1 of channel i.
+  [[nodiscard]] static scalar_type k1(const Gains& g, int i) noexcept { return channel(g.rho1, i); }
+  /// k2 = ρ0 of channel i.
+  [[nodiscard]] static scalar_type k2(const Gains& g, int i) noexcept { return channel(g.rho0, i); }
   /// φ1(σ) = ⌊σ⌉^½.
-  [[nodiscard]] static S phi1(const Gains&, S sigma) noexcept {
+  [[nodiscard]] static scalar_type phi1(const Gains&, int, scalar_type sigma) noexcept {
     return sig_half(sigma);
   }
   /// φ2(σ) = sign σ.
-  [[nodiscard]] static S phi2(const Gains&, S sigma) noexcept {
+  [[nodiscard]] static scalar_type phi2(const Gains&, int, scalar_type sigma) noexcept {
     return sign(sigma);
   }
 };
@@ -55,8 +58,8 @@ struct SuperTwistingShape {
 /// Nyquist rate (Figs. 6–7).
 /// Preconditions: ρ1, ρ0 > 0. `Clamp` limits w (anti-windup). Models ControlLaw.
 template <Signal V, class Clamp = NoIntegralClamp>
-class SuperTwisting : public IntegralLaw<V, SuperTwistingShape<scalar_of<V>>, Clamp> {
-  using Law = IntegralLaw<V, SuperTwistingShape<scalar_of<V>>, Clamp>;
+class SuperTwisting : public IntegralLaw<V, SuperTwistingShape<V>, Clamp> {
+  using Law = IntegralLaw<V, SuperTwistingShape<V>, Clamp>;
 
  public:
   /// The scalar type of one channel.
@@ -64,19 +67,20 @@ class SuperTwisting : public IntegralLaw<V, SuperTwistingShape<scalar_of<V>>, Cl
 
   /// From the Gains aggregate; the same preconditions.
   explicit SuperTwisting(const typename Law::Gains& g, Clamp clamp = Clamp{}) : Law(g, clamp) {}
-  /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w.
-  SuperTwisting(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
+  /// Preconditions ρ1, ρ0 > 0 (else std::invalid_argument); `clamp` limits w. Each gain one
+  /// per channel, or one for all.
+  SuperTwisting(Gain<V> rho1, Gain<V> rho0, Clamp clamp = Clamp{})
       : Law({rho1, rho0}, clamp) {}
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho1, Gain<V> rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return Law::check({rho1, rho0}, clamp);
   }
 
-  /// ρ1, the gain on sig(σ)^½.
-  [[nodiscard]] scalar_type rho1() const noexcept { return this->gains().rho1; }
-  /// ρ0, the gain on ∫sign(σ)dτ.
-  [[nodiscard]] scalar_type rho0() const noexcept { return this->gains().rho0; }
+  /// ρ1, the gain on sig(σ)^½ (one per channel for a vector law).
+  [[nodiscard]] Gain<V> rho1() const noexcept { return this->gains().rho1; }
+  /// ρ0, the gain on ∫sign(σ)dτ (one per channel for a vector law).
+  [[nodiscard]] Gain<V> rho0() const noexcept { return this->gains().rho0; }
 };
 
 /// Deduces the scalar type from the gains.

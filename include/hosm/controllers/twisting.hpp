@@ -7,6 +7,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/sample.hpp"
@@ -36,7 +37,8 @@ namespace hosm {
 /// estimate of dσ/dt(t_k), then `advance` feeds it σ_k. Channel by channel.
 /// For a relative-degree-one plant (dσ/dt = f + u), use `Integrated<Twisting<…>>`: then
 /// d²σ/dt² = df/dt + du/dt and C bounds |df/dt|.
-/// Preconditions: r1 > r2 > 0. Models ControlLaw.
+/// Channel i with its own r1, r2 (each one per channel, or one for all).
+/// Preconditions: r1 > r2 > 0 (on every channel). Models ControlLaw.
 template <Signal V, DerivativeEstimator Diff = LevantDifferentiator<V, 1>>
   requires std::same_as<typename Diff::signal_type, V>
 class Twisting {
@@ -50,15 +52,19 @@ class Twisting {
 
   /// The gains (r1, r2), for `gains()` / `set_gains()` (the differentiator keeps its own).
   struct Gains {
-    /// r1 > r2, the gain on sign(σ).
-    scalar_type r1;
-    /// r2 > 0, the gain on sign(dσ/dt).
-    scalar_type r2;
-    /// r2 finite and > 0, r1 finite and > r2; the error names the first that is not.
+    /// r1 > r2, the gain on sign(σ): one per channel, or one for all.
+    Gain<V> r1;
+    /// r2 > 0, the gain on sign(dσ/dt): one per channel, or one for all.
+    Gain<V> r2;
+    /// r2 finite and > 0, r1 finite and > r2 (channel by channel); the error names the first
+    /// that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(
           config::positive("Twisting", "r2", r2), config::finite("Twisting", "r1", r1),
-          config::require(r1 > r2, "Twisting", "r1", static_cast<double>(r1), "> r2"));
+          config::each_channel<V>([this](int i) {
+            return config::require(channel(r1, i) > channel(r2, i), "Twisting", "r1",
+                                   static_cast<double>(channel(r1, i)), "> r2");
+          }));
     }
     /// Member-by-member comparison.
     bool operator==(const Gains&) const = default;
@@ -75,22 +81,27 @@ class Twisting {
   Twisting(const Gains& g, Diff differentiator)
       : Twisting(g.r1, g.r2, std::move(differentiator)) {}
   /// Gains r1 > r2 > 0 (else std::invalid_argument) and the differentiator of σ.
-  Twisting(scalar_type r1, scalar_type r2, Diff differentiator)
+  Twisting(Gain<V> r1, Gain<V> r2, Diff differentiator)
       : r1_(r1), r2_(r2), diff_(std::move(differentiator)) {
     enforce(check(r1, r2));
   }
   /// The gain check the constructor enforces (r2 > 0, r1 > r2), without throwing.
-  [[nodiscard]] static ConfigStatus check(scalar_type r1, scalar_type r2) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> r1, Gain<V> r2) noexcept {
     return Gains{r1, r2}.check();
   }
   /// The constructor's argument list check, for `try_make<Twisting>(r1, r2, diff)`.
-  [[nodiscard]] static ConfigStatus check(scalar_type r1, scalar_type r2, const Diff&) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> r1, Gain<V> r2, const Diff&) noexcept {
     return check(r1, r2);
   }
 
   /// u_k = −r1·sign(σ_k) − r2·sign(ŝ_k), ŝ_k the differentiator's prior estimate of dσ/dt.
   [[nodiscard]] V output(const Sample<V>& s) const noexcept {
-    return V(-r1_ * sign(s.sigma) - r2_ * sign(V(diff_.derivative(1))));
+    const V& sigma = s.sigma;
+    const V sigma_dot = V(diff_.derivative(1));
+    return generate_channels<V>([this, &sigma, &sigma_dot](int i) noexcept {
+      return -channel(r1_, i) * sign(channel(sigma, i)) -
+             channel(r2_, i) * sign(channel(sigma_dot, i));
+    });
   }
   /// Feeds σ_k to the differentiator (moves it to sample k+1).
   void advance(const Sample<V>& s, const V&) noexcept { diff_.advance(s.sigma, s.period); }
@@ -102,9 +113,9 @@ class Twisting {
   /// The differentiator.
   [[nodiscard]] const Diff& differentiator() const noexcept { return diff_; }
   /// r1, the gain on sign(σ).
-  [[nodiscard]] scalar_type r1() const noexcept { return r1_; }
+  [[nodiscard]] Gain<V> r1() const noexcept { return r1_; }
   /// r2, the gain on sign(dσ/dt).
-  [[nodiscard]] scalar_type r2() const noexcept { return r2_; }
+  [[nodiscard]] Gain<V> r2() const noexcept { return r2_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {r1_, r2_}; }
@@ -132,8 +143,8 @@ class Twisting {
   }
 
  private:
-  scalar_type r1_;
-  scalar_type r2_;
+  Gain<V> r1_;
+  Gain<V> r2_;
   Diff diff_;
 };
 

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
@@ -46,19 +47,29 @@ struct ConfigStatus {
   double value = 0.0;
   /// The requirement it breaks, e.g. "finite and > 0".
   const char* requirement = nullptr;
+  /// The channel of a per-channel gain that breaks it (0 … m − 1), or −1 when the parameter
+  /// is not per channel (a scalar component, or a gain given once for all channels).
+  int channel = -1;
 
   /// True when no parameter is bad.
   [[nodiscard]] constexpr bool ok() const noexcept { return parameter == nullptr; }
   /// ok().
   constexpr explicit operator bool() const noexcept { return ok(); }
 
-  /// "hosm::SmoothPI: parameter 'alpha1' must be finite and > 0, got -1"
+  /// "hosm::SmoothPI: parameter 'alpha1' must be finite and > 0, got -1", and for a
+  /// per-channel gain "hosm::SmoothPI: parameter 'alpha1' (channel 2) must be finite and > 0,
+  /// got -1".
   [[nodiscard]] std::string message() const {
     if (ok()) return "ok";
     char value_text[64];
     std::snprintf(value_text, sizeof value_text, "%.17g", value);
-    return std::string("hosm::") + component + ": parameter '" + parameter + "' must be " +
-           requirement + ", got " + value_text;
+    std::string text = std::string("hosm::") + component + ": parameter '" + parameter + "'";
+    if (channel >= 0) {
+      char channel_text[32];
+      std::snprintf(channel_text, sizeof channel_text, " (channel %d)", channel);
+      text += channel_text;
+    }
+    return text + " must be " + requirement + ", got " + value_text;
   }
 };
 
@@ -67,8 +78,13 @@ namespace config {
 /// The status of a check that passed.
 inline constexpr ConfigStatus ok{};
 
+// The three checks below take one number. Their overloads for a per-channel gain
+// (`ChannelGains<V>`: every channel checked, the first bad one reported with its index) are
+// in core/gain.hpp.
+
 /// Fails unless value is finite and > 0.
 template <class S>
+  requires std::is_arithmetic_v<S>
 [[nodiscard]] inline ConfigStatus positive(const char* component, const char* parameter,
                                               S value) noexcept {
   const auto v = static_cast<double>(value);
@@ -78,6 +94,7 @@ template <class S>
 
 /// Fails unless value is finite and >= 0.
 template <class S>
+  requires std::is_arithmetic_v<S>
 [[nodiscard]] inline ConfigStatus non_negative(const char* component, const char* parameter,
                                                   S value) noexcept {
   const auto v = static_cast<double>(value);
@@ -87,6 +104,7 @@ template <class S>
 
 /// Fails unless value is finite.
 template <class S>
+  requires std::is_arithmetic_v<S>
 [[nodiscard]] inline ConfigStatus finite(const char* component, const char* parameter,
                                             S value) noexcept {
   const auto v = static_cast<double>(value);

@@ -44,6 +44,7 @@
 /// Equations: `docs/equations.md#levant-differentiator`, `docs/equations.md#levant-gains`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/convergence.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/signal.hpp"
@@ -119,7 +120,8 @@ concept DerivativeEstimator =
 /// k_i = λ_{N−i}·L^{(i+1)/(N+1)} are computed once at construction.
 ///
 /// Preconditions: L (the Lipschitz constant of f^{(N)}) finite and > 0; every λ_i > 0; T > 0
-/// at each advance. Models Filter and DerivativeEstimator.
+/// at each advance. Channel i has its own L and λ_i (each one per channel, or one for all), so
+/// its own k_i. Models Filter and DerivativeEstimator.
 template <Signal V, int N, class Sampling = HomogeneousDiscrete>
   requires(N >= 1 && N <= 7)
 class LevantDifferentiator {
@@ -132,16 +134,16 @@ class LevantDifferentiator {
   using sampling_type = Sampling;
   /// N, the highest derivative estimated.
   static constexpr int order = N;
-  /// λ_0 … λ_N.
-  using lambda_array = std::array<scalar_type, N + 1>;
+  /// λ_0 … λ_N, each one per channel, or one for all.
+  using lambda_array = std::array<Gain<V>, N + 1>;
   /// z_0 … z_N.
   using state_array = std::array<V, N + 1>;
 
   /// The gains L and λ_0 … λ_N, for `gains()` / `set_gains()`.
   struct Gains {
-    /// L, the bound on |f^{(N+1)}|, finite and > 0.
-    scalar_type lipschitz;
-    /// λ_0 … λ_N, each finite and > 0.
+    /// L, the bound on |f^{(N+1)}|, finite and > 0: one per channel, or one for all.
+    Gain<V> lipschitz;
+    /// λ_0 … λ_N, each finite and > 0: each one per channel, or one for all.
     lambda_array lambdas;
     /// L and every λ_i finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
@@ -164,14 +166,14 @@ class LevantDifferentiator {
   };
 
   /// The standard gains of `levant_lambdas<N>()`.
-  explicit LevantDifferentiator(scalar_type lipschitz)
+  explicit LevantDifferentiator(Gain<V> lipschitz)
       : LevantDifferentiator(lipschitz, standard_lambdas()) {}
 
   /// From the Gains aggregate (L and λ_0 … λ_N); the same preconditions.
   explicit LevantDifferentiator(const Gains& g)
       : LevantDifferentiator(g.lipschitz, g.lambdas) {}
   /// Custom gains λ_0 … λ_N (λ_0 multiplies L·sign, λ_N the highest power of |z_0 − f|).
-  LevantDifferentiator(scalar_type lipschitz, const lambda_array& lambdas)
+  LevantDifferentiator(Gain<V> lipschitz, const lambda_array& lambdas)
       : lipschitz_(lipschitz), lambdas_(lambdas) {
     enforce(check(lipschitz, lambdas));
     update_correction_gains();
@@ -179,11 +181,11 @@ class LevantDifferentiator {
   }
 
   /// The check of L (finite, > 0) the one-argument constructor enforces, without throwing.
-  [[nodiscard]] static ConfigStatus check(scalar_type lipschitz) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> lipschitz) noexcept {
     return config::positive("LevantDifferentiator", "lipschitz", lipschitz);
   }
   /// The check of L and of every λ_i (finite, > 0), without throwing.
-  [[nodiscard]] static ConfigStatus check(scalar_type lipschitz,
+  [[nodiscard]] static ConfigStatus check(Gain<V> lipschitz,
                                           const lambda_array& lambdas) noexcept {
     return Gains{lipschitz, lambdas}.check();
   }
@@ -206,14 +208,14 @@ class LevantDifferentiator {
 
     state_array next;
     for (int i = 0; i < N; ++i) {
-      const V correction = V(-gains_[idx(i)] * sig(e, exponents_[idx(i)]));
+      const V correction = times(V(-gains_[idx(i)]), sig(e, exponents_[idx(i)]));
       V zi = V(z_[idx(i)] + T * V(correction + z_[idx(i + 1)]));
       if constexpr (Sampling::taylor_terms) {
         for (int j = 2; j <= N - i; ++j) zi = V(zi + taylor[idx(j)] * z_[idx(i + j)]);
       }
       next[idx(i)] = zi;
     }
-    next[idx(N)] = V(z_[idx(N)] - (T * gains_[idx(N)]) * sign(e));
+    next[idx(N)] = V(z_[idx(N)] - times(V(T * gains_[idx(N)]), sign(e)));
     z_ = next;
     for_each_channel<V>([&](int i) { monitor_.record(std::abs(channel(e, i)), i); });
   }
@@ -231,12 +233,13 @@ class LevantDifferentiator {
   /// Puts every estimate (e.g. the exact derivatives, for tests).
   void set_derivatives(const state_array& z) noexcept { z_ = z; }
 
-  /// L, the bound on |f^{(N+1)}|.
-  [[nodiscard]] scalar_type lipschitz() const noexcept { return lipschitz_; }
-  /// λ_i. Precondition: 0 ≤ i ≤ N.
-  [[nodiscard]] scalar_type lambda(int i) const noexcept { return lambdas_[idx(i)]; }
-  /// k_i = λ_{N−i}·L^{(i+1)/(N+1)}, the gain of the correction of ż_i. Precondition: 0 ≤ i ≤ N.
-  [[nodiscard]] scalar_type gain(int i) const noexcept { return gains_[idx(i)]; }
+  /// L, the bound on |f^{(N+1)}| (one per channel for a vector differentiator).
+  [[nodiscard]] Gain<V> lipschitz() const noexcept { return lipschitz_; }
+  /// λ_i (one per channel for a vector differentiator). Precondition: 0 ≤ i ≤ N.
+  [[nodiscard]] Gain<V> lambda(int i) const noexcept { return lambdas_[idx(i)]; }
+  /// k_i = λ_{N−i}·L^{(i+1)/(N+1)}, the gain of the correction of ż_i, channel by channel.
+  /// Precondition: 0 ≤ i ≤ N.
+  [[nodiscard]] V gain(int i) const noexcept { return gains_[idx(i)]; }
 
   /// The gains now (L and λ_0 … λ_N).
   [[nodiscard]] Gains gains() const noexcept { return {lipschitz_, lambdas_}; }
@@ -277,7 +280,7 @@ class LevantDifferentiator {
   /// The telemetry now.
   [[nodiscard]] Telemetry telemetry() const noexcept { return {z_, monitor_.telemetry()}; }
 
-  /// The table gains of `levant_lambdas<N>()` in scalar_type.
+  /// The table gains of `levant_lambdas<N>()` in scalar_type (the same on every channel).
   [[nodiscard]] static lambda_array standard_lambdas() noexcept {
     const auto table = levant_lambdas<N>();
     lambda_array out{};
@@ -288,19 +291,33 @@ class LevantDifferentiator {
  private:
   static constexpr std::size_t idx(int i) noexcept { return static_cast<std::size_t>(i); }
 
-  /// k_i = λ_{N−i}·L^{(i+1)/(N+1)} and the exponents (N−i)/(N+1), from L and the λ_i.
+  /// a·b channel by channel.
+  [[nodiscard]] static V times(const V& a, const V& b) noexcept {
+    if constexpr (std::floating_point<V>) {
+      return a * b;
+    } else {
+      return V(a.cwiseProduct(b));
+    }
+  }
+
+  /// k_i = λ_{N−i}·L^{(i+1)/(N+1)} (per channel) and the exponents (N−i)/(N+1), from L and
+  /// the λ_i.
   void update_correction_gains() noexcept {
     for (int i = 0; i <= N; ++i) {
       const scalar_type power = static_cast<scalar_type>(i + 1) / static_cast<scalar_type>(N + 1);
-      gains_[idx(i)] = lambdas_[idx(N - i)] * std::pow(lipschitz_, power);
+      const Gain<V>& lambda = lambdas_[idx(N - i)];
+      gains_[idx(i)] = generate_channels<V>([&](int c) noexcept {
+        return channel(lambda, c) * std::pow(channel(lipschitz_, c), power);
+      });
       exponents_[idx(i)] = static_cast<scalar_type>(N - i) / static_cast<scalar_type>(N + 1);
     }
   }
 
-  scalar_type lipschitz_;
+  Gain<V> lipschitz_;
   lambda_array lambdas_;
-  lambda_array gains_{};
-  lambda_array exponents_{};
+  // k_0 … k_N, channel c of k_i in channel c of gains_[i].
+  std::array<V, N + 1> gains_{};
+  std::array<scalar_type, N + 1> exponents_{};
   state_array z_{};
   ConvergenceMonitor<V> monitor_{};
 };

@@ -5,6 +5,7 @@
 /// Equations: `docs/equations.md#eq-16-stage-2`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
@@ -33,12 +34,12 @@ class NonlinearManifoldFilter {
 
   /// The gains (c, k1, k2) of eq. (16), second stage, for `gains()` / `set_gains()`.
   struct Gains {
-    /// c > 0, the gain of ∫sig(z3 − z1)^⅔dτ in J.
-    scalar_type manifold_gain;
-    /// k1 > 0, the gain of sig(J)^½ in dz1/dt.
-    scalar_type k1;
-    /// k2 > 0, the gain of sign(J) in dz2/dt.
-    scalar_type k2;
+    /// c > 0, the gain of ∫sig(z3 − z1)^⅔dτ in J: one per channel, or one for all.
+    Gain<V> manifold_gain;
+    /// k1 > 0, the gain of sig(J)^½ in dz1/dt: one per channel, or one for all.
+    Gain<V> k1;
+    /// k2 > 0, the gain of sign(J) in dz2/dt: one per channel, or one for all.
+    Gain<V> k2;
     /// c, k1, k2 finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(
@@ -70,14 +71,14 @@ class NonlinearManifoldFilter {
       : NonlinearManifoldFilter(g.manifold_gain, g.k1, g.k2, clamp) {}
   /// c, k1, k2 > 0 (else std::invalid_argument), required (design::filter); eq. 16's 0.2, 10
   /// and 5 are in paper::paper_filter_cascade. `clamp` limits z2 and q.
-  NonlinearManifoldFilter(scalar_type manifold_gain, scalar_type k1, scalar_type k2,
+  NonlinearManifoldFilter(Gain<V> manifold_gain, Gain<V> k1, Gain<V> k2,
                           Clamp clamp = Clamp{})
       : c_(manifold_gain), k1_(k1), k2_(k2), clamp_(clamp) {
     enforce(check(manifold_gain, k1, k2, clamp));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type manifold_gain, scalar_type k1,
-                                          scalar_type k2, const Clamp& clamp = Clamp{}) noexcept {
+  [[nodiscard]] static ConfigStatus check(Gain<V> manifold_gain, Gain<V> k1,
+                                          Gain<V> k2, const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(Gains{manifold_gain, k1, k2}.check(), clamp.check());
   }
 
@@ -99,10 +100,11 @@ class NonlinearManifoldFilter {
     const scalar_type z2 = channel(z2_, i);
     const scalar_type q = channel(q_, i);
     const scalar_type d = input - z1;
-    const scalar_type manifold = flush_subnormal(scalar_type(d + c_ * q));
+    const scalar_type manifold = flush_subnormal(scalar_type(d + channel(c_, i) * q));
     channel(manifold_, i) = manifold;
-    channel(z1_, i) = flush_subnormal(scalar_type(z1 + T * (z2 + k1_ * sig_half(manifold))));
-    scalar_type z2_next = z2 + T * (k2_ * sign(manifold));
+    channel(z1_, i) =
+        flush_subnormal(scalar_type(z1 + T * (z2 + channel(k1_, i) * sig_half(manifold))));
+    scalar_type z2_next = z2 + T * (channel(k2_, i) * sign(manifold));
     apply_clamp(clamp_, z2_next);
     channel(z2_, i) = z2_next;
     scalar_type q_next = q + T * sig_two_thirds(d);
@@ -129,11 +131,11 @@ class NonlinearManifoldFilter {
   /// q = ∫sig(z3 − z1)^⅔dτ.
   [[nodiscard]] const V& integral() const noexcept { return q_; }
   /// c, the gain of ∫sig(z3 − z1)^⅔dτ in J.
-  [[nodiscard]] scalar_type manifold_gain() const noexcept { return c_; }
+  [[nodiscard]] Gain<V> manifold_gain() const noexcept { return c_; }
   /// k1, the gain of sig(J)^½ in dz1/dt.
-  [[nodiscard]] scalar_type k1() const noexcept { return k1_; }
+  [[nodiscard]] Gain<V> k1() const noexcept { return k1_; }
   /// k2, the gain of sign(J) in dz2/dt.
-  [[nodiscard]] scalar_type k2() const noexcept { return k2_; }
+  [[nodiscard]] Gain<V> k2() const noexcept { return k2_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {c_, k1_, k2_}; }
@@ -185,9 +187,9 @@ class NonlinearManifoldFilter {
   }
 
  private:
-  scalar_type c_;
-  scalar_type k1_;
-  scalar_type k2_;
+  Gain<V> c_;
+  Gain<V> k1_;
+  Gain<V> k2_;
   Clamp clamp_;
   V z1_ = zero_signal<V>();
   V z2_ = zero_signal<V>();

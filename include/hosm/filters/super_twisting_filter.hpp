@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-16-stage-1`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
@@ -27,10 +28,10 @@ class SuperTwistingFilter {
 
   /// The gains (λ1, λ0) of eq. (16), first line, for `gains()` / `set_gains()`.
   struct Gains {
-    /// λ1 > 0, the gain of sig(x − z3)^½.
-    scalar_type lambda1;
-    /// λ0 > 0, the gain of ∫sign(x − z3)dτ; must exceed sup|ẍ|.
-    scalar_type lambda0;
+    /// λ1 > 0, the gain of sig(x − z3)^½: one per channel, or one for all.
+    Gain<V> lambda1;
+    /// λ0 > 0, the gain of ∫sign(x − z3)dτ; must exceed sup|ẍ|: one per channel, or one for all.
+    Gain<V> lambda0;
     /// λ1, λ0 finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("SuperTwistingFilter", "lambda1", lambda1),
@@ -57,12 +58,12 @@ class SuperTwistingFilter {
   /// λ1, λ0 > 0 (else std::invalid_argument), required: λ0 must exceed the plant's
   /// sup|d²f̂/dt²| (design::filter); eq. 16's 1.5 and 2 are in paper::paper_filter_cascade.
   /// `clamp` limits w.
-  SuperTwistingFilter(scalar_type lambda1, scalar_type lambda0, Clamp clamp = Clamp{})
+  SuperTwistingFilter(Gain<V> lambda1, Gain<V> lambda0, Clamp clamp = Clamp{})
       : lambda1_(lambda1), lambda0_(lambda0), clamp_(clamp) {
     enforce(check(lambda1, lambda0, clamp));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type lambda1, scalar_type lambda0,
+  [[nodiscard]] static ConfigStatus check(Gain<V> lambda1, Gain<V> lambda0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(Gains{lambda1, lambda0}.check(), clamp.check());
   }
@@ -84,7 +85,8 @@ class SuperTwistingFilter {
     const scalar_type w = channel(w_, i);
     const scalar_type e = input - z3;
     channel(z3_, i) =
-        flush_subnormal(scalar_type(z3 + T * (lambda1_ * sig_half(e) + lambda0_ * w)));
+        flush_subnormal(scalar_type(
+            z3 + T * (channel(lambda1_, i) * sig_half(e) + channel(lambda0_, i) * w)));
     scalar_type w_next = w + T * sign(e);
     apply_clamp(clamp_, w_next);
     channel(w_, i) = w_next;
@@ -103,9 +105,9 @@ class SuperTwistingFilter {
   /// w = ∫sign(x − z3)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
   /// λ1, the gain of sig(x − z3)^½.
-  [[nodiscard]] scalar_type lambda1() const noexcept { return lambda1_; }
+  [[nodiscard]] Gain<V> lambda1() const noexcept { return lambda1_; }
   /// λ0, the gain of ∫sign(x − z3)dτ; must exceed sup|ẍ|.
-  [[nodiscard]] scalar_type lambda0() const noexcept { return lambda0_; }
+  [[nodiscard]] Gain<V> lambda0() const noexcept { return lambda0_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {lambda1_, lambda0_}; }
@@ -149,8 +151,8 @@ class SuperTwistingFilter {
   [[nodiscard]] Telemetry telemetry() const noexcept { return {z3_, w_, monitor_.telemetry()}; }
 
  private:
-  scalar_type lambda1_;
-  scalar_type lambda0_;
+  Gain<V> lambda1_;
+  Gain<V> lambda0_;
   Clamp clamp_;
   V z3_ = zero_signal<V>();
   V w_ = zero_signal<V>();

@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-12`, `docs/equations.md#eq-15`.
 
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/gain.hpp"
 #include "hosm/core/convergence.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
@@ -19,6 +20,7 @@ namespace hosm {
 /// σ̂_{k+1} = σ̂_k + T·(f̂_k + u_k), w_{k+1} = w_k + T·sign(e_k).
 /// f̂ reaches f in finite time when |df/dt| < ρ0 (up to O(T) under sampling); f̂ is
 /// continuous but not smooth, hence the filter of eq. (16).
+/// Channel i with its own ρ1, ρ0 (each one per channel, or one for all).
 /// Preconditions: ρ1, ρ0 > 0. `Clamp` limits w (anti-windup).
 ///
 /// Observer protocol (used by DisturbanceCompensation): `estimate(σ_k)` computes and caches
@@ -33,10 +35,10 @@ class SuperTwistingObserver {
 
   /// The gains (ρ1, ρ0) of eq. (12), for `gains()` / `set_gains()`.
   struct Gains {
-    /// ρ1 > 0, the gain on sig(e)^½.
-    scalar_type rho1;
-    /// ρ0 > 0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
-    scalar_type rho0;
+    /// ρ1 > 0, the gain on sig(e)^½: one per channel, or one for all.
+    Gain<V> rho1;
+    /// ρ0 > 0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|: one per channel, or one for all.
+    Gain<V> rho0;
     /// ρ1, ρ0 finite and > 0; the error names the first that is not.
     [[nodiscard]] ConfigStatus check() const noexcept {
       return config::first_error(config::positive("SuperTwistingObserver", "rho1", rho1),
@@ -63,12 +65,12 @@ class SuperTwistingObserver {
       : SuperTwistingObserver(g.rho1, g.rho0, clamp) {}
   /// Gains ρ1, ρ0 > 0 (else std::invalid_argument), required: they depend on the plant (ρ0 above
   /// sup|df/dt|, design::observer); eq. 15's 3 and 4 are paper::paper_observer. `clamp` limits w.
-  SuperTwistingObserver(scalar_type rho1, scalar_type rho0, Clamp clamp = Clamp{})
+  SuperTwistingObserver(Gain<V> rho1, Gain<V> rho0, Clamp clamp = Clamp{})
       : rho1_(rho1), rho0_(rho0), clamp_(clamp) {
     enforce(check(rho1, rho0, clamp));
   }
   /// The check the constructor enforces, without throwing (for try_make).
-  [[nodiscard]] static ConfigStatus check(scalar_type rho1, scalar_type rho0,
+  [[nodiscard]] static ConfigStatus check(Gain<V> rho1, Gain<V> rho0,
                                           const Clamp& clamp = Clamp{}) noexcept {
     return config::first_error(Gains{rho1, rho0}.check(), clamp.check());
   }
@@ -90,7 +92,7 @@ class SuperTwistingObserver {
   /// f̂_i = ρ1·sig(e_i)^½ + ρ0·w_i, both cached.
   scalar_type estimate_channel(scalar_type sigma, int i) noexcept {
     const scalar_type e = flush_subnormal(scalar_type(sigma - channel(sigma_hat_, i)));
-    const scalar_type f_hat = rho1_ * sig_half(e) + rho0_ * channel(w_, i);
+    const scalar_type f_hat = channel(rho1_, i) * sig_half(e) + channel(rho0_, i) * channel(w_, i);
     channel(error_, i) = e;
     channel(f_hat_, i) = f_hat;
     return f_hat;
@@ -123,7 +125,7 @@ class SuperTwistingObserver {
   /// w = ∫sign(e)dτ.
   [[nodiscard]] const V& integral() const noexcept { return w_; }
   /// ρ1, the gain on sig(e)^½.
-  [[nodiscard]] scalar_type rho1() const noexcept { return rho1_; }
+  [[nodiscard]] Gain<V> rho1() const noexcept { return rho1_; }
 
   /// Plain telemetry: f̂, σ̂, e = σ − σ̂ (of the last estimate) and w = ∫sign(e)dτ.
   struct Telemetry {
@@ -140,7 +142,7 @@ class SuperTwistingObserver {
     return {f_hat_, sigma_hat_, error_, w_, monitor_.telemetry()};
   }
   /// ρ0, the gain on ∫sign(e)dτ; must exceed sup|df/dt|.
-  [[nodiscard]] scalar_type rho0() const noexcept { return rho0_; }
+  [[nodiscard]] Gain<V> rho0() const noexcept { return rho0_; }
 
   /// The gains now.
   [[nodiscard]] Gains gains() const noexcept { return {rho1_, rho0_}; }
@@ -175,8 +177,8 @@ class SuperTwistingObserver {
   }
 
  private:
-  scalar_type rho1_;
-  scalar_type rho0_;
+  Gain<V> rho1_;
+  Gain<V> rho0_;
   Clamp clamp_;
   V sigma_hat_ = zero_signal<V>();
   V w_ = zero_signal<V>();

@@ -124,7 +124,7 @@ class ArbitraryOrderHOSM {
   using beta_array = std::array<scalar_type, R - 1>;
 
   /// The gains α and β_1 … β_{r−1}, for `gains()` / `set_gains()` (the differentiator keeps
-  /// its own).
+  /// its own). One α and one set of β for every channel (not per-channel gains, core/gain.hpp).
   struct Gains {
     /// α > 0, the magnitude of u (α > C/K_m for |h| ≤ C, g ≥ K_m, with β fixed).
     scalar_type alpha;

@@ -121,7 +121,7 @@ class DiscreteLQR {
 
   /// The gain K, for `gains()` / `set_gains()` (a K designed elsewhere, or a redesign at
   /// another operating point, replaces the constructor's; P, A_d and B_d stay those of the
-  /// design).
+  /// design). K couples the state's entries, so it is not a per-channel gain (core/gain.hpp).
   struct Gains {
     /// K (M×N), finite.
     gain_matrix k;

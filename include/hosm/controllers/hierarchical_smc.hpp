@@ -63,7 +63,8 @@ class HierarchicalSMC {
   /// The model of the plant.
   using model_type = Model;
 
-  /// The surface and reaching gains and the target, for `gains()` / `set_gains()`.
+  /// The surface and reaching gains and the target, for `gains()` / `set_gains()`. One set for
+  /// the whole coupled state: not per-channel gains (core/gain.hpp).
   struct Gains {
     /// c1 > 0, the slope of the actuated subsystem's surface s1.
     scalar_type c1;

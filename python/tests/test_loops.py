@@ -119,7 +119,8 @@ def max_gap_while(call):
     lambda: hosm.paper.run("smooth", tf=120.0),
     lambda: hosm.simulate(hosm.Eq14(), hosm.SlidingVariablePlant(), tf=120.0),
     lambda: hosm.simulate_batch("smooth", {"tf": 8.0}, rows=16, threads=1),
-    lambda: hosm.Eq14().process(np.zeros(2_000_000)),
+    # 8·10⁶ samples: 0.2 s for 2·10⁶ was too short to tell once compute/commit were inlined.
+    lambda: hosm.Eq14().process(np.zeros(8_000_000)),
 ], ids=["paper.run", "simulate", "simulate_batch", "process"])
 def test_the_gil_is_released(call):
     """With the GIL held the main thread would stop for the whole call."""

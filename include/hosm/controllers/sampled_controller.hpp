@@ -521,13 +521,13 @@ class SampledController {
 
   /// commit of a result that is not current: computed again from its σ_k, then committed
   /// (out of line: it calls commit, which HOSM_HOT_PATH inlines).
-  HOSM_COLD_PATH void commit_recomputed(const signal_type& sigma, const signal_type& u_applied) noexcept {
+  HOSM_OUT_OF_LINE void commit_recomputed(const signal_type& sigma, const signal_type& u_applied) noexcept {
     commit(compute(sigma), u_applied);
   }
 
   /// The fault path of `compute`: statuses channel by channel, the law's output on the usable
   /// channels, the policy's output on the others. `r.u` holds the fast path's result.
-  HOSM_COLD_PATH void faulted_compute(result_type& r) noexcept {
+  void faulted_compute(result_type& r) noexcept {
     auto& book = access::book(r);
     book.faulted_path = true;
     const signal_type& sigma = book.sigma;
@@ -584,7 +584,7 @@ class SampledController {
   /// The fault path of `commit`: the run counters and statuses from the result, a reset of
   /// overflowed states, and only the channels that were usable at `compute` and whose applied
   /// control is finite advance.
-  HOSM_COLD_PATH void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
+  void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
     const auto& book = access::book(r);
     abnormal_ = true;
     status_ = book.statuses;

@@ -248,18 +248,13 @@ void check_determinism() {
   CHECK(a.state() == b.state());
 }
 
-/// A vector component equals its channels run as independent scalar components, bit for bit
-/// (every channel with its own input).
-template <class Case>
-void check_channels_independent() {
-  using V = signal_of<Case>;
+/// Channel i of a vector run's outputs equals, bit for bit, the scalar component
+/// `make_scalar(i)` run on channel i's own input (signal and applied control).
+template <class V, class Outputs, class MakeScalar>
+void check_channels_equal_scalar_runs(const Outputs& outputs, MakeScalar make_scalar) {
   using S = scalar_of<V>;
-  static_assert(!std::floating_point<V>, "for vector signals");
-  using ScalarCase = rebind_t<Case, S>;
-  auto vec = Case::make(Case::gains());
-  const auto outputs = run(vec, 0, samples);
   for (int i = 0; i < channels_of<V>; ++i) {
-    auto one = ScalarCase::make(ScalarCase::gains());
+    auto one = make_scalar(i);
     bool same = true;
     for (int k = 0; k < samples; ++k) {
       const S y = step(one, k, channel_signal<S>(k, i), channel_input<S>(k, i));
@@ -269,6 +264,19 @@ void check_channels_independent() {
     INFO("channel " << i);
     CHECK(same);
   }
+}
+
+/// A vector component equals its channels run as independent scalar components, bit for bit
+/// (every channel with its own input).
+template <class Case>
+void check_channels_independent() {
+  using V = signal_of<Case>;
+  using S = scalar_of<V>;
+  static_assert(!std::floating_point<V>, "for vector signals");
+  using ScalarCase = rebind_t<Case, S>;
+  auto vec = Case::make(Case::gains());
+  check_channels_equal_scalar_runs<V>(run(vec, 0, samples),
+                                      [](int) { return ScalarCase::make(ScalarCase::gains()); });
 }
 
 /// Per-channel gains: a vector component whose channel i has the gains g_i gives, channel by
@@ -284,19 +292,10 @@ void check_per_channel_gains() {
   REQUIRE_FALSE(ScalarCase::channel_gains(0) == ScalarCase::channel_gains(2));
   auto vec = Case::make(Case::channel_gains(0));
   CHECK(vec.gains() == Case::channel_gains(0));
-  const auto outputs = run(vec, 0, samples);
-  for (int i = 0; i < channels_of<V>; ++i) {
-    REQUIRE(ScalarCase::channel_gains(i).check().ok());
-    auto one = ScalarCase::make(ScalarCase::channel_gains(i));
-    bool same = true;
-    for (int k = 0; k < samples; ++k) {
-      const S y = step(one, k, channel_signal<S>(k, i), channel_input<S>(k, i));
-      const S v = channel(outputs[static_cast<std::size_t>(k)], i);
-      same = same && std::memcmp(&y, &v, sizeof y) == 0;
-    }
-    INFO("channel " << i);
-    CHECK(same);
-  }
+  for (int i = 0; i < channels_of<V>; ++i) REQUIRE(ScalarCase::channel_gains(i).check().ok());
+  check_channels_equal_scalar_runs<V>(run(vec, 0, samples), [](int i) {
+    return ScalarCase::make(ScalarCase::channel_gains(i));
+  });
 }
 
 /// A bad gain on channel 2 only: check(), the constructor and set_gains() reject it naming the

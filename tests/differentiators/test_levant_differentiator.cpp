@@ -144,12 +144,12 @@ constexpr double recursive[] = {1.1, 1.5, 2, 3, 5, 7, 10, 12};
 /// The non-recursive parameters of order n from the recursive ones: writing the recursive
 /// differentiator out, the gain of ⌊z_0 − f⌉^{j/(n+1)} in ż_{n−j} is λ_j = λ̃_j·λ_{j+1}^{j/(j+1)}
 /// (times a power of L), with λ_n = λ̃_n.
-std::vector<double> from_recursive(int n) {
+std::vector<double> from_recursive(int n, const double* recursive = published::recursive) {
   std::vector<double> lambda(static_cast<std::size_t>(n + 1));
-  lambda[static_cast<std::size_t>(n)] = published::recursive[n];
+  lambda[static_cast<std::size_t>(n)] = recursive[n];
   for (int j = n - 1; j >= 0; --j) {
     const auto at = static_cast<std::size_t>(j);
-    lambda[at] = published::recursive[j] *
+    lambda[at] = recursive[j] *
                  std::pow(lambda[at + 1], static_cast<double>(j) / static_cast<double>(j + 1));
   }
   return lambda;
@@ -183,6 +183,32 @@ TEST_CASE("LevantDifferentiator: the standard gains are Levant's (2018) publishe
   require_published<5>(published::n5);
   require_published<6>(published::n6);
   require_published<7>(published::n7);
+}
+
+TEST_CASE("LevantDifferentiator: the recursive-to-non-recursive conversion reproduces the rows "
+          "printed in Shtessel et al. 2014 from Levant's 2003 sequence",
+          "[differentiators][levant]") {
+  // Shtessel, Edwards, Fridman & Levant, Sliding Mode Control and Observation, 2014, §6.7,
+  // after eq. (6.29): from λ̃ = 1.1, 1.5, 2, 3, 5, 8 (Remark 6.1, Levant 2003) the book prints
+  // the non-recursive λ for k = 1 … 5, rounded to the digits below. Typed in from the book.
+  constexpr double levant2003[] = {1.1, 1.5, 2, 3, 5, 8};
+  const std::vector<std::vector<double>> printed{{1.1, 1.5},
+                                                 {1.1, 2.12, 2},
+                                                 {1.1, 3.06, 4.16, 3},
+                                                 {1.1, 4.57, 9.3, 10.03, 5},
+                                                 {1.1, 6.93, 21.4, 34.9, 26.4, 8}};
+  for (int k = 1; k <= 5; ++k) {
+    const std::vector<double> derived = from_recursive(k, levant2003);
+    const std::vector<double>& row = printed[static_cast<std::size_t>(k - 1)];
+    for (int i = 0; i <= k; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      CAPTURE(k, i, derived[u], row[u]);
+      // The printed digits: two decimals up to k = 4, one for k = 5's three middle values.
+      REQUIRE(std::fabs(derived[u] - row[u]) <= (k == 5 ? 0.075 : 0.0075));
+    }
+  }
+  // The 2003 and 2018 sequences agree up to k = 4, so the book's k ≤ 4 rows are the header's.
+  REQUIRE(hosm::levant_lambdas<4>() == std::array{1.1, 4.57, 9.30, 10.03, 5.0});
 }
 
 TEST_CASE("LevantDifferentiator: gains k_i = lambda_{n-i} L^{(i+1)/(n+1)}",

@@ -223,24 +223,13 @@ class ArbitraryOrderHOSM {
 
 /// β_1 … β_{r−1} of Levant's controllers for r = 1 … 4 (β_1 the innermost), the same numbers
 /// for the nested (Levant 2003) and the quasi-continuous (Levant 2005) form: r = 2: 1;
-/// r = 3: 1, 2; r = 4: 0.5, 1, 3. Where each value comes from:
-/// - nested (Levant, Int. J. Control 76(9/10), 2003, its list of r-sliding controllers for
-///   r ≤ 4): read off the written-out controllers (`docs/equations.md#nested-hosm`) as they are
-///   usually quoted; the paper's text was not found by any search available here (pages, docs,
-///   code corpora), so no equation number is given and the values are unchecked against it;
-/// - quasi-continuous (Levant, IEEE TAC 50(11), 2005, its list of controllers for r ≤ 4): the
-///   same, unchecked against the paper's text; the only independent copy found, the β table of
-///   the public MATLAB toolbox bucleator/Singular-LQ (SSLQ.m, function QuasiC, rows r = 2, 3, 4),
-///   has the same three sets (it lists r = 5: 0.4, 1, 1.8, 4 and r = 6 as "tested", without a
-///   source, not adopted here).
-/// Also read (#17, peer-parity pass): OpenSMC 2.0.0 (`opensmc/controllers/hosmc.py`), whose
-/// default β = (1, 2, …, r − 1) its own docstring calls heuristic (so no check of r = 4), whose
-/// quasi-continuous recursion equals `QuasiContinuousForm` term by term, and whose nested
-/// N_{i,r} has the outer power 1/q instead of Levant's (r − i)/q (not homogeneous for r ≥ 3; not
-/// adopted). Levant's Automatica 41 (2005) and 2019 chapter texts, which list the controllers,
-/// were reachable only by their first page, so no printed β could be compared.
-/// Checked here by simulation only; r = 5 has no default (`docs/equations.md#nested-hosm`,
-/// `docs/equations.md#quasi-continuous-hosm`).
+/// r = 3: 1, 2; r = 4: 0.5, 1, 3. Source: Shtessel, Edwards, Fridman & Levant, *Sliding Mode
+/// Control and Observation*, 2014, §6.6.1 (the nested controllers "for r ≤ 4", pp. 225–226)
+/// and §6.6.2 (the quasi-continuous ones, pp. 227–228: "the sets of parameters β_i are the same
+/// for both ... with r ≤ 4"), which reproduce Levant's lists; read in a text extraction of the
+/// book (`docs/equations.md#nested-hosm` says which). The book lists no controller of order 5
+/// and no other source reachable here prints one, so r = 5 has no default: its gains are given
+/// explicitly (`docs/equations.md#nested-hosm`, `docs/equations.md#quasi-continuous-hosm`).
 template <int R>
   requires(R >= 1 && R <= 4)
 [[nodiscard]] constexpr std::array<double, R - 1> levant_hosm_betas() noexcept {

@@ -6,6 +6,7 @@
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
 #include "hosm/core/gain.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
 #include "hosm/core/tuning.hpp"
@@ -119,21 +120,21 @@ class Deadbanded {
       : term_(std::move(term)), deadband_(Gain<signal_type>(deadband.width())) {}
 
   /// The term's output for σ_db.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     return term_.output(shaped(s));
   }
   /// Advances the term with σ_db (and the total applied control).
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     term_.advance(shaped(s), u_applied);
   }
   /// Channel i of `output` (ChannelwiseLaw, when the term is): the term's kernel on σ_db,i.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires LawKernel<Term, scalar_type>
   {
     return term_.output_channel(shaped_channel(s, i), i);
   }
   /// Channel i of `advance` (ChannelwiseLaw): the term's kernel on σ_db,i.
-  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires LawKernel<Term, scalar_type>
   {
     term_.advance_channel(shaped_channel(s, i), u_applied, i);

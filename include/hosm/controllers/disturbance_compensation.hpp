@@ -5,6 +5,7 @@
 /// Equations: `docs/equations.md#eq-11`, `docs/equations.md#order-of-operations`.
 
 #include "hosm/core/concepts.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -61,21 +62,21 @@ class DisturbanceCompensation {
       : observer_(std::move(observer)), filter_(std::move(filter)) {}
 
   /// −f̂_smooth,k: caches f̂_k = observer.estimate(σ_k) and the filter's prior output.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     f_hat_ = observer_.estimate(s.sigma);
     f_smooth_ = filter_.output();
     return signal_type(-f_smooth_);
   }
 
   /// Advances the filter with f̂_k, then the observer with σ_k and the total applied control.
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     filter_.advance(f_hat_, s.period);
     observer_.advance(s.sigma, u_applied, s.period);
   }
 
   /// Channel i of `output` (ChannelwiseLaw, when the observer and the filter have channel
   /// kernels): f̂_i from the observer, f̂_smooth,i from the filter's prior state, −f̂_smooth,i.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires(ChannelwiseObserver<Observer> && ChannelwiseFilter<LowPass>)
   {
     channel(f_hat_, i) = observer_.estimate_channel(s.sigma, i);
@@ -84,7 +85,7 @@ class DisturbanceCompensation {
     return -smooth;
   }
   /// Channel i of `advance`, in the same order (filter, then observer).
-  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires(ChannelwiseObserver<Observer> && ChannelwiseFilter<LowPass>)
   {
     filter_.advance_channel(channel(f_hat_, i), s.period, i);

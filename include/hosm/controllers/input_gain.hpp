@@ -7,6 +7,7 @@
 #include "hosm/controllers/sampled_controller.hpp"
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
 #include "hosm/core/signal.hpp"
@@ -183,13 +184,13 @@ class InputGain {
   }
 
   /// u_k = b⁻¹·(v_k − â_k), v_k the law's output.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     virtual_ = law_.output(s);
     return apply(b_inv_, signal_type(virtual_ - drift_(s)));
   }
 
   /// The law advances with v_applied = b·u_applied + â_k.
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     law_.advance(s, signal_type(apply(b_, u_applied) + drift_(s)));
   }
 

@@ -96,20 +96,18 @@ class SampleResult {
     bool faulted_path = false;    // compute took the fault path
     std::array<bool, static_cast<std::size_t>(channels)> non_finite_output{};  // on finite σ_i
   };
-  template <class MakeU>
-  SampleResult(MakeU&& make_u, const V& sigma, std::int64_t index, const void* owner,
-               std::uint64_t ticket) noexcept
-      : u(make_u()), book_{{}, sigma, index, owner, ticket, false, {}} {}
+  SampleResult(const V& sigma, std::int64_t index, const void* owner, std::uint64_t ticket) noexcept
+      : book_{{}, sigma, index, owner, ticket, false, {}} {}
   Bookkeeping book_;
 };
 
 namespace detail {
 /// SampledController's access to a result's bookkeeping.
 struct SampleResultAccess {
-  template <class V, class MakeU>
-  [[nodiscard]] static SampleResult<V> make(MakeU&& make_u, const V& sigma, std::int64_t index,
+  template <class V>
+  [[nodiscard]] static SampleResult<V> make(const V& sigma, std::int64_t index,
                                             const void* owner, std::uint64_t ticket) noexcept {
-    return SampleResult<V>(make_u, sigma, index, owner, ticket);
+    return SampleResult<V>(sigma, index, owner, ticket);
   }
   template <class V>
   [[nodiscard]] static auto& book(SampleResult<V>& r) noexcept {
@@ -248,13 +246,15 @@ class SampledController {
   /// shows (f̂_k), and it is not const and not for concurrent use. Never returns a
   /// non-finite u.
   [[nodiscard]] HOSM_HOT_PATH result_type compute(const signal_type& sigma) noexcept {
-    // One named result, with u built in place (NRVO; no whole-signal copy per sample).
-    const bool in_range = plausible(sigma);
-    result_type r = access::make(
-        [&]() -> signal_type { return in_range ? law_output(sigma) : held_; }, sigma, index_,
-        this, ++ticket_);
-    if (in_range && all_finite(r.u)) return r;
-    faulted_compute(r);
+    // One named result (NRVO), the law's output written into it.
+    result_type r = access::make(sigma, index_, this, ++ticket_);
+    if (plausible(sigma)) {
+      law_output(sigma, r.u);
+      if (all_finite(r.u)) return r;
+      faulted_compute(r, true);
+      return r;
+    }
+    faulted_compute(r, false);
     return r;
   }
 
@@ -427,21 +427,23 @@ class SampledController {
   using count_array = std::array<std::int64_t, static_cast<std::size_t>(channels)>;
   static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
 
+  /// Severity: ok 0 < out_of_range 1 < held_implausible 2 < held_nonfinite 3 < law_reset 4
+  /// (a table by the enumerator's value, not a switch: the fault path ranks every channel,
+  /// and the switch's jumps were a third of eq. 19's ±DBL_MAX sample, callgrind).
   static constexpr int rank(SampleStatus s) noexcept {
-    switch (s) {
-      case SampleStatus::ok: return 0;
-      case SampleStatus::out_of_range: return 1;
-      case SampleStatus::held_implausible: return 2;
-      case SampleStatus::held_nonfinite: return 3;
-      case SampleStatus::law_reset: return 4;
-    }
-    return 0;
+    constexpr std::array<std::uint8_t, 5> by_value{0, 3, 2, 4, 1};
+    const auto v = static_cast<std::size_t>(s);
+    return v < by_value.size() ? by_value[v] : 0;
   }
   /// The worst of the channel statuses.
   static constexpr SampleStatus worst_of(const status_array& statuses) noexcept {
     SampleStatus worst = SampleStatus::ok;
-    for (const SampleStatus s : statuses)
-      if (rank(s) > rank(worst)) worst = s;
+    int worst_rank = 0;
+    for (const SampleStatus s : statuses) {
+      const int r = rank(s);
+      worst = r > worst_rank ? s : worst;
+      worst_rank = r > worst_rank ? r : worst_rank;
+    }
     return worst;
   }
 
@@ -453,27 +455,22 @@ class SampledController {
   /// Faults are handled channel by channel (else a faulted channel holds the whole sample).
   static constexpr bool per_channel = by_channel || std::floating_point<signal_type>;
 
-  [[nodiscard]] signal_type law_output(const signal_type& sigma) {
+  /// The law's output on σ, written into u (in one pass over the channels for a
+  /// ChannelwiseLaw on a vector signal: no whole-signal temporary to copy).
+  HOSM_HOT_PATH void law_output(const signal_type& sigma, signal_type& u) {
     if constexpr (by_channel) {
-      return channelwise_output(sigma);
+      const scalar_type t = time();
+      for_each_channel<signal_type>([&](int i) {
+        channel(u, i) = law_.output_channel(
+            Sample<scalar_type>{index_, t, flush_subnormal(channel(sigma, i)), period_}, i);
+      });
     } else {
-      return law_.output(current_sample(sigma));
+      u = law_.output(current_sample(sigma));
     }
   }
 
-  /// One pass over the channels (one named result: built in place).
-  [[nodiscard]] signal_type channelwise_output(const signal_type& sigma) {
-    signal_type u;
-    const scalar_type t = time();
-    for_each_channel<signal_type>([&](int i) {
-      channel(u, i) =
-          law_.output_channel(Sample<scalar_type>{index_, t, flush_subnormal(channel(sigma, i)), period_}, i);
-    });
-    return u;
-  }
-
   /// Channel i of the law's output on σ_i.
-  [[nodiscard]] scalar_type channel_output(scalar_type sigma_i, int i) {
+  [[nodiscard]] HOSM_HOT_PATH scalar_type channel_output(scalar_type sigma_i, int i) {
     if constexpr (by_channel) {
       return law_.output_channel(Sample<scalar_type>{index_, time(), flush_subnormal(sigma_i), period_}, i);
     } else if constexpr (std::floating_point<signal_type>) {
@@ -486,7 +483,7 @@ class SampledController {
 
   /// The law's advance, and u_applied becomes the held control (channel by channel, in
   /// the same pass, for a ChannelwiseLaw on a vector signal).
-  void advance_law_and_hold(const signal_type& sigma, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance_law_and_hold(const signal_type& sigma, const signal_type& u_applied) {
     if constexpr (by_channel) {
       const scalar_type t = time();
       for_each_channel<signal_type>([&](int i) {
@@ -502,7 +499,7 @@ class SampledController {
 
   /// The status of channel i from σ_i alone (before the law runs), from how long a finite
   /// σ_i has been beyond the range (the run is counted at commit).
-  [[nodiscard]] SampleStatus classify(scalar_type sigma_i, int i) const noexcept {
+  [[nodiscard]] HOSM_HOT_PATH SampleStatus classify(scalar_type sigma_i, int i) const noexcept {
     const scalar_type a = std::fabs(sigma_i);
     if (!(a <= std::numeric_limits<scalar_type>::max())) return SampleStatus::held_nonfinite;
     if (a <= sigma_bound_) return SampleStatus::ok;
@@ -513,7 +510,7 @@ class SampledController {
   /// Channel i's output was non-finite on a finite σ_i: held, and on the recovery_samples-th
   /// such sample in a row the law is probed with σ_i = 0; only states that give a non-finite
   /// output there too (overflowed) are reset (at commit).
-  [[nodiscard]] SampleStatus non_finite_output(int i) noexcept {
+  [[nodiscard]] HOSM_HOT_PATH SampleStatus non_finite_output(int i) noexcept {
     if (overflow_run_[at(i)] + 1 < recovery_samples) return SampleStatus::held_nonfinite;
     if (std::isfinite(channel_output(scalar_type{0}, i))) return SampleStatus::held_nonfinite;
     return SampleStatus::law_reset;
@@ -526,8 +523,10 @@ class SampledController {
   }
 
   /// The fault path of `compute`: statuses channel by channel, the law's output on the usable
-  /// channels, the policy's output on the others. `r.u` holds the fast path's result.
-  void faulted_compute(result_type& r) noexcept {
+  /// channels, the policy's output on the others. Every channel of `r.u` is written here;
+  /// `law_ran`: σ was plausible and r.u is already the law's output on every channel (it is
+  /// not computed again).
+  HOSM_OUT_OF_LINE void faulted_compute(result_type& r, bool law_ran) noexcept {
     auto& book = access::book(r);
     book.faulted_path = true;
     const signal_type& sigma = book.sigma;
@@ -538,7 +537,7 @@ class SampledController {
       for (int i = 0; i < channels; ++i) {
         SampleStatus st = classify(channel(sigma, i), i);
         if (!is_held(st)) {
-          const scalar_type u_i = channel_output(channel(sigma, i), i);
+          const scalar_type u_i = law_ran ? channel(u, i) : channel_output(channel(sigma, i), i);
           channel(u, i) = u_i;
           if (!std::isfinite(u_i)) {
             book.non_finite_output[at(i)] = true;
@@ -555,7 +554,7 @@ class SampledController {
         usable = usable && !is_held(status[at(i)]);
       }
       if (usable) {
-        u = law_output(sigma);
+        if (!law_ran) law_output(sigma, u);
         for (int i = 0; i < channels; ++i) {
           if (!std::isfinite(channel(u, i))) {
             book.non_finite_output[at(i)] = true;
@@ -584,12 +583,15 @@ class SampledController {
   /// The fault path of `commit`: the run counters and statuses from the result, a reset of
   /// overflowed states, and only the channels that were usable at `compute` and whose applied
   /// control is finite advance.
-  void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
+  HOSM_OUT_OF_LINE void faulted_commit(const result_type& r, const signal_type& u_applied) noexcept {
     const auto& book = access::book(r);
     abnormal_ = true;
     status_ = book.statuses;
     bool reset = false;
-    status_array seen_at{};  // each channel's status from σ_i alone, as compute classified it
+    // Each channel's status from σ_i alone, as compute classified it. (Not kept in the result:
+    // one more per-channel array there made GCC zero the result with `rep stos`, 10 ns more
+    // per eq. 19 Vector4d update on the fast path.)
+    status_array seen_at{};
     bool all_usable = true;
     for (int i = 0; i < channels; ++i) {
       seen_at[at(i)] = classify(channel(book.sigma, i), i);
@@ -642,7 +644,7 @@ class SampledController {
   }
 
   /// Every channel back to ok (after a good sample following faults).
-  void clear_abnormal() noexcept {
+  HOSM_HOT_PATH void clear_abnormal() noexcept {
     status_.fill(SampleStatus::ok);
     overflow_run_.fill(0);
     out_of_range_run_.fill(0);
@@ -652,12 +654,12 @@ class SampledController {
   /// σ finite on every channel and within ±max_abs_sigma: one comparison of the largest
   /// |σ_i| (a vectorised, NaN-propagating reduction for a vector), since x ≤ sigma_bound_
   /// (≤ the largest finite value) is false for NaN and ±Inf as well.
-  [[nodiscard]] bool plausible(const signal_type& sigma) const noexcept {
+  [[nodiscard]] HOSM_HOT_PATH bool plausible(const signal_type& sigma) const noexcept {
     return max_abs_channel(sigma) <= sigma_bound_;
   }
 
   template <class V>
-  [[nodiscard]] Sample<V> current_sample(const V& sigma) const noexcept {
+  [[nodiscard]] HOSM_HOT_PATH Sample<V> current_sample(const V& sigma) const noexcept {
     return Sample<V>{index_, time(), flush_subnormal(sigma), period_};
   }
 

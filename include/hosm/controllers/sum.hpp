@@ -4,6 +4,7 @@
 /// Equations: `docs/equations.md#eq-11`, `docs/equations.md#eq-14`, `docs/equations.md#eq-18`,
 /// `docs/equations.md#eq-19`.
 
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
@@ -71,48 +72,36 @@ class LawSum {
   static constexpr bool channelwise = (ChannelwiseLaw<First> && ... && ChannelwiseLaw<Rest>);
 
   /// u_k = Σ_i term_i.output(s), left to right.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
       return fused_output(s);
     } else {
-      return std::apply(
-          [&s](auto& head, auto&... tail) {
-            signal_type u = head.output(s);
-            ((u += tail.output(s)), ...);
-            return u;
-          },
-          terms_);
+      return output_terms(s, std::index_sequence_for<Rest...>{});
     }
   }
 
   /// Advances every term, in order, with the same sample and the same total applied control.
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     if constexpr (channelwise && !std::floating_point<signal_type>) {
       for_each_channel<signal_type>(
           [&](int i) { advance_channel(channel_sample(s, i), channel(u_applied, i), i); });
     } else {
-      std::apply([&](auto&... term) { (term.advance(s, u_applied), ...); }, terms_);
+      advance_terms(s, u_applied, std::index_sequence_for<First, Rest...>{});
     }
   }
 
   /// Channel i of `output` (a ChannelwiseLaw when every term is): the terms' kernels added
   /// left to right.
-  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires channelwise
   {
-    return std::apply(
-        [&s, i](auto& head, auto&... tail) {
-          scalar_type u = head.output_channel(s, i);
-          ((u += tail.output_channel(s, i)), ...);
-          return u;
-        },
-        terms_);
+    return output_channel_terms(s, i, std::index_sequence_for<Rest...>{});
   }
   /// Channel i of `advance`: every term's kernel, in order, with the same applied u_i.
-  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires channelwise
   {
-    std::apply([&](auto&... term) { (term.advance_channel(s, u_applied, i), ...); }, terms_);
+    advance_channel_terms(s, u_applied, i, std::index_sequence_for<First, Rest...>{});
   }
 
   /// Resets every term.
@@ -169,8 +158,36 @@ class LawSum {
   }
 
  private:
+  // The per-sample passes over the terms, left to right: index sequences rather than
+  // std::apply, whose forwarding functions GCC -O2 keeps out of line once they hold an
+  // inlined law (core/hot_path.hpp).
+  template <std::size_t... I>
+  [[nodiscard]] HOSM_HOT_PATH signal_type output_terms(const Sample<signal_type>& s,
+                                                       std::index_sequence<I...>) {
+    signal_type u = std::get<0>(terms_).output(s);
+    ((u += std::get<I + 1>(terms_).output(s)), ...);
+    return u;
+  }
+  template <std::size_t... I>
+  HOSM_HOT_PATH void advance_terms(const Sample<signal_type>& s, const signal_type& u_applied,
+                                   std::index_sequence<I...>) {
+    (std::get<I>(terms_).advance(s, u_applied), ...);
+  }
+  template <std::size_t... I>
+  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel_terms(const Sample<scalar_type>& s, int i,
+                                                               std::index_sequence<I...>) {
+    scalar_type u = std::get<0>(terms_).output_channel(s, i);
+    ((u += std::get<I + 1>(terms_).output_channel(s, i)), ...);
+    return u;
+  }
+  template <std::size_t... I>
+  HOSM_HOT_PATH void advance_channel_terms(const Sample<scalar_type>& s, scalar_type u_applied,
+                                           int i, std::index_sequence<I...>) {
+    (std::get<I>(terms_).advance_channel(s, u_applied, i), ...);
+  }
+
   /// The fused pass over the channels (one named result: built in place).
-  [[nodiscard]] signal_type fused_output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type fused_output(const Sample<signal_type>& s) {
     signal_type u;
     for_each_channel<signal_type>(
         [&](int i) { channel(u, i) = output_channel(channel_sample(s, i), i); });

@@ -1,25 +1,34 @@
 #pragma once
 /// @file
-/// HOSM_HOT_PATH, on a controller's per-sample entry points (`SampledController::compute` and
-/// `commit`): inline them into the caller, and everything they call into them (GCC and Clang
-/// when optimizing; nothing otherwise, so Debug builds compile as before).
+/// HOSM_HOT_PATH, on a controller's per-sample path: inline the function into its caller,
+/// and everything it calls into it (GCC and Clang when optimizing; nothing otherwise, so Debug
+/// builds compile as before). It is on
+/// - `SampledController::compute` and `commit` and their private per-sample helpers;
+/// - the per-sample functions (`output`, `advance` and their channel kernels) of the types that
+///   compose components: `LawSum`, `Deadbanded`, `InputGain`, `DisturbanceCompensation`,
+///   `FilterCascade`, `paper::ObserverCompensation` and the surfaces' law adapters.
+/// Leaf components (a law, observer, filter or differentiator of its own) do not carry it.
 ///
-/// Measured (GCC 12 -O2, the eq. 14 controller; bench/README.md, "Inlining the hot path"):
-/// without it GCC keeps `compute`, the law's advance inside `commit` and
-/// `FilterCascade::advance` out of line, so a result's bookkeeping (owner, ticket, index)
-/// is stored and re-read instead of folded: 619 against 559 instructions per update
-/// (callgrind), and 1.13–1.15× against 1.03–1.07× the hand-written update's time (three
-/// runs of 41 alternated timings each). The fault paths are inlined too: kept out of line and
-/// `cold`, eq. 19's nan_burst p99 was 1.93× and 1.16× its sliding p99 against 1.29× and 0.98×
-/// inlined (bench/latency.cpp, two alternated runs each).
-/// HOSM_OUT_OF_LINE marks the one function that must not be inlined: the recompute of a stale
-/// result, which calls `commit` again (inlining it would be recursive).
+/// Why every composing type: GCC 12 at -O2 inlines a function declared inline only while its
+/// body, with what it has inlined already, stays under `max-inline-insns-single` (70), and
+/// `flatten` on `commit` is lost once `commit` itself is inlined into the user's loop. So
+/// each composing level of a composed law became the one call that stayed: with the attribute
+/// on `compute`/`commit` alone, `FilterCascade::advance` of eq. 14 was still a call per
+/// sample (583 instructions per update, callgrind), and putting it on one level only moved
+/// the call one level up. On every composing level the eq. 14 update is one function with no
+/// call but sqrt/cbrt: 559 instructions against the hand-written 499, and the update ratio of
+/// `bench/check_ratios.py` went from 1.074, 1.052, 1.047 to 1.035, 1.012, 1.039 (old and new
+/// binaries alternated; bench/README.md, "Inlining the hot path").
+/// HOSM_OUT_OF_LINE marks what must stay out of line: the recompute of a stale result, which
+/// calls `commit` again (inlining it would be recursive), and the fault paths of `compute`
+/// and `commit`. Inlined, the fault paths made the update so large that GCC put the manifold
+/// filter's `advance` back out of line (583 instructions per update against 559).
 /// Infrastructure: no equation.
 
 #if defined(__GNUC__) && defined(__OPTIMIZE__)
 /// Inline into the caller, and inline every call inside.
 #define HOSM_HOT_PATH [[gnu::always_inline, gnu::flatten]]
-/// Never inline (a function that calls a HOSM_HOT_PATH function of which it is part).
+/// Never inline (the stale-result recompute and the fault paths; see above).
 #define HOSM_OUT_OF_LINE [[gnu::noinline]]
 #else
 /// Inline into the caller, and inline every call inside (off: not optimizing).

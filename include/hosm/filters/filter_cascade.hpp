@@ -5,6 +5,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/convergence.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/tuning.hpp"
 #include "hosm/filters/nonlinear_manifold_filter.hpp"
 #include "hosm/filters/super_twisting_filter.hpp"
@@ -59,7 +60,7 @@ class FilterCascade {
   [[nodiscard]] decltype(auto) output() const noexcept { return second_.output(); }
 
   /// Steps both stages from their prior states: second with first's prior output, first with `input`.
-  void advance(const signal_type& input, scalar_type T) noexcept {
+  HOSM_HOT_PATH void advance(const signal_type& input, scalar_type T) noexcept {
     second_.advance(first_.output(), T);
     first_.advance(input, T);
   }
@@ -71,7 +72,7 @@ class FilterCascade {
     return second_.output_channel(i);
   }
   /// Channel i of `advance`, in the same order.
-  void advance_channel(scalar_type input, scalar_type T, int i) noexcept
+  HOSM_HOT_PATH void advance_channel(scalar_type input, scalar_type T, int i) noexcept
     requires(ChannelwiseFilter<First> && ChannelwiseFilter<Second>)
   {
     second_.advance_channel(first_.output_channel(i), T, i);

@@ -12,6 +12,7 @@
 #include "hosm/controllers/sum.hpp"
 #include "hosm/controllers/super_twisting.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/tuning.hpp"
 #include "hosm/differentiators/levant_differentiator.hpp"
 #include "hosm/filters/filter_cascade.hpp"
@@ -104,12 +105,12 @@ class ObserverCompensation {
   explicit ObserverCompensation(Observer observer) : observer_(std::move(observer)) {}
 
   /// −f̂_k, f̂_k = observer.estimate(σ_k) from the observer's prior state.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     f_hat_ = observer_.estimate(s.sigma);
     return signal_type(-f_hat_);
   }
   /// Advances the observer with σ_k and the total applied control u_applied over T.
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     observer_.advance(s.sigma, u_applied, s.period);
   }
   /// Resets the observer and the stored f̂.

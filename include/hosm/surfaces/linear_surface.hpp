@@ -17,6 +17,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/hurwitz.hpp"
 #include "hosm/core/parts.hpp"
 #include "hosm/core/sample.hpp"
@@ -292,11 +293,11 @@ class OutputFeedback {
   }
 
   /// The law's output for σ̂_k (surface_value) instead of y_k.
-  [[nodiscard]] scalar_type output(const Sample<scalar_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH scalar_type output(const Sample<scalar_type>& s) {
     return law_.output(on_surface(s));
   }
   /// Advances the law with σ̂_k and u_applied, then the differentiator with y_k over the period T.
-  void advance(const Sample<scalar_type>& s, const scalar_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<scalar_type>& s, const scalar_type& u_applied) {
     law_.advance(on_surface(s), u_applied);
     diff_.advance(s.sigma, s.period);
   }

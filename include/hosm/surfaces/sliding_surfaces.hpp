@@ -23,6 +23,7 @@
 
 #include "hosm/core/concepts.hpp"
 #include "hosm/core/config_error.hpp"
+#include "hosm/core/hot_path.hpp"
 #include "hosm/core/integral_clamp.hpp"
 #include "hosm/core/math.hpp"
 #include "hosm/core/parts.hpp"
@@ -503,14 +504,14 @@ class SurfaceFeedback {
   }
 
   /// (u_k, 0), u_k the law's output for σ_k.
-  [[nodiscard]] signal_type output(const Sample<signal_type>& s) {
+  [[nodiscard]] HOSM_HOT_PATH signal_type output(const Sample<signal_type>& s) {
     const channel_signal_type u = law_.output(on_surface(s));
     signal_type out = signal_type::Zero();
     for (int i = 0; i < channels; ++i) out[i] = channel(u, i);
     return out;
   }
   /// Advances the law with σ_k and the applied u (the first m rows), then the surface with e_k, T.
-  void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
+  HOSM_HOT_PATH void advance(const Sample<signal_type>& s, const signal_type& u_applied) {
     law_.advance(on_surface(s), rows(u_applied, 0));
     if constexpr (TimeVaryingErrorSurface<Sf>) {
       surface_.advance(error(s.sigma), error_rate(s.sigma), s.time);

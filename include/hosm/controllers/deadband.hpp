@@ -128,13 +128,13 @@ class Deadbanded {
     term_.advance(shaped(s), u_applied);
   }
   /// Channel i of `output` (ChannelwiseLaw, when the term is): the term's kernel on σ_db,i.
-  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires LawKernel<Term, scalar_type>
   {
     return term_.output_channel(shaped_channel(s, i), i);
   }
   /// Channel i of `advance` (ChannelwiseLaw): the term's kernel on σ_db,i.
-  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires LawKernel<Term, scalar_type>
   {
     term_.advance_channel(shaped_channel(s, i), u_applied, i);

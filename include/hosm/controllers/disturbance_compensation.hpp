@@ -76,7 +76,7 @@ class DisturbanceCompensation {
 
   /// Channel i of `output` (ChannelwiseLaw, when the observer and the filter have channel
   /// kernels): f̂_i from the observer, f̂_smooth,i from the filter's prior state, −f̂_smooth,i.
-  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires(ChannelwiseObserver<Observer> && ChannelwiseFilter<LowPass>)
   {
     channel(f_hat_, i) = observer_.estimate_channel(s.sigma, i);
@@ -85,7 +85,7 @@ class DisturbanceCompensation {
     return -smooth;
   }
   /// Channel i of `advance`, in the same order (filter, then observer).
-  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires(ChannelwiseObserver<Observer> && ChannelwiseFilter<LowPass>)
   {
     filter_.advance_channel(channel(f_hat_, i), s.period, i);

@@ -427,14 +427,16 @@ class SampledController {
   using count_array = std::array<std::int64_t, static_cast<std::size_t>(channels)>;
   static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
 
-  /// Severity: ok 0 < out_of_range 1 < held_implausible 2 < held_nonfinite 3 < law_reset 4
-  /// (a table by the enumerator's value, not a switch: the fault path ranks every channel;
-  /// eq. 19 Vector4d, callgrind: 744 instead of 774 instructions per ±DBL_MAX sample, 487
-  /// instead of 499 per NaN-burst sample).
+  /// Severity: ok 0 < out_of_range 1 < held_implausible 2 < held_nonfinite 3 < law_reset 4,
+  /// by the enumerator's value (a class member table, not a switch: the fault paths rank every
+  /// channel). eq. 19 Vector4d, callgrind, instructions per ±DBL_MAX and per NaN-burst sample:
+  /// 774 and 499 with the switch, 744 and 487 with a constexpr local table (rebuilt on the
+  /// stack at every call), 684 and 448 with this member and faulted_commit's is_held test
+  /// channel by channel.
+  static constexpr std::array<std::uint8_t, 5> severity_by_value{0, 3, 2, 4, 1};
   static constexpr int rank(SampleStatus s) noexcept {
-    constexpr std::array<std::uint8_t, 5> by_value{0, 3, 2, 4, 1};
     const auto v = static_cast<std::size_t>(s);
-    return v < by_value.size() ? by_value[v] : 0;
+    return v < severity_by_value.size() ? severity_by_value[v] : 0;
   }
   /// The worst of the channel statuses.
   static constexpr SampleStatus worst_of(const status_array& statuses) noexcept {
@@ -616,10 +618,12 @@ class SampledController {
       overflow_run_.fill(0);
       ++law_resets_;
     }
-    for (int i = 0; i < channels; ++i)
+    bool any_held = false;
+    for (int i = 0; i < channels; ++i) {
       if (!is_held(status_[at(i)]) && !std::isfinite(channel(u_applied, i)))
         status_[at(i)] = SampleStatus::held_nonfinite;
-    const bool any_held = is_held(worst_of(status_));
+      any_held = any_held || is_held(status_[at(i)]);
+    }
     if constexpr (!per_channel) {
       // A whole-signal law: one held channel holds them all (none advances).
       const SampleStatus worst = worst_of(status_);

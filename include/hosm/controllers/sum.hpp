@@ -92,13 +92,13 @@ class LawSum {
 
   /// Channel i of `output` (a ChannelwiseLaw when every term is): the terms' kernels added
   /// left to right.
-  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel(const Sample<scalar_type>& s, int i)
+  [[nodiscard]] scalar_type output_channel(const Sample<scalar_type>& s, int i)
     requires channelwise
   {
     return output_channel_terms(s, i, std::index_sequence_for<Rest...>{});
   }
   /// Channel i of `advance`: every term's kernel, in order, with the same applied u_i.
-  HOSM_HOT_PATH void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
+  void advance_channel(const Sample<scalar_type>& s, scalar_type u_applied, int i)
     requires channelwise
   {
     advance_channel_terms(s, u_applied, i, std::index_sequence_for<First, Rest...>{});
@@ -174,20 +174,20 @@ class LawSum {
     (std::get<I>(terms_).advance(s, u_applied), ...);
   }
   template <std::size_t... I>
-  [[nodiscard]] HOSM_HOT_PATH scalar_type output_channel_terms(const Sample<scalar_type>& s, int i,
+  [[nodiscard]] scalar_type output_channel_terms(const Sample<scalar_type>& s, int i,
                                                                std::index_sequence<I...>) {
     scalar_type u = std::get<0>(terms_).output_channel(s, i);
     ((u += std::get<I + 1>(terms_).output_channel(s, i)), ...);
     return u;
   }
   template <std::size_t... I>
-  HOSM_HOT_PATH void advance_channel_terms(const Sample<scalar_type>& s, scalar_type u_applied,
+  void advance_channel_terms(const Sample<scalar_type>& s, scalar_type u_applied,
                                            int i, std::index_sequence<I...>) {
     (std::get<I>(terms_).advance_channel(s, u_applied, i), ...);
   }
 
   /// The fused pass over the channels (one named result: built in place).
-  [[nodiscard]] HOSM_HOT_PATH signal_type fused_output(const Sample<signal_type>& s) {
+  [[nodiscard]] signal_type fused_output(const Sample<signal_type>& s) {
     signal_type u;
     for_each_channel<signal_type>(
         [&](int i) { channel(u, i) = output_channel(channel_sample(s, i), i); });

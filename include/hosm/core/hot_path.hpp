@@ -4,10 +4,14 @@
 /// and everything it calls into it (GCC and Clang when optimizing; nothing otherwise, so Debug
 /// builds compile as before). It is on
 /// - `SampledController::compute` and `commit` and their private per-sample helpers;
-/// - the per-sample functions (`output`, `advance` and their channel kernels) of the types that
-///   compose components: `LawSum`, `Deadbanded`, `InputGain`, `DisturbanceCompensation`,
+/// - the whole-signal per-sample functions (`output`, `advance`) of the types that compose
+///   components: `LawSum`, `Deadbanded`, `InputGain`, `DisturbanceCompensation`,
 ///   `FilterCascade`, `paper::ObserverCompensation` and the surfaces' law adapters.
-/// Leaf components (a law, observer, filter or differentiator of its own) do not carry it.
+/// Leaf components (a law, observer, filter or differentiator of its own) do not carry it, nor
+/// do the composing types' channel kernels (`output_channel`, `advance_channel`), which a
+/// vector signal runs in a loop over the channels: forced inline there, they pushed the manifold
+/// filter's kernel out of line, and eq. 14 on 16 and 64 channels cost 39.0 and 38.0 ns per
+/// channel against 37.9 and 36.8 without (`vector_channels`, two alternated runs).
 ///
 /// Why every composing type: GCC 12 at -O2 inlines a function declared inline only while its
 /// body, with what it has inlined already, stays under `max-inline-insns-single` (70), and

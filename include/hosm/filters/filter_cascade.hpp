@@ -72,7 +72,7 @@ class FilterCascade {
     return second_.output_channel(i);
   }
   /// Channel i of `advance`, in the same order.
-  HOSM_HOT_PATH void advance_channel(scalar_type input, scalar_type T, int i) noexcept
+  void advance_channel(scalar_type input, scalar_type T, int i) noexcept
     requires(ChannelwiseFilter<First> && ChannelwiseFilter<Second>)
   {
     second_.advance_channel(first_.output_channel(i), T, i);

@@ -21,8 +21,8 @@
 /// sample (583 instructions per update, callgrind), and putting it on one level only moved
 /// the call one level up. On every composing level the eq. 14 update is one function with no
 /// call but sqrt/cbrt: 559 instructions against the hand-written 499, and the update ratio of
-/// `bench/check_ratios.py` went from 1.074, 1.052, 1.047 to 1.035, 1.012, 1.039 (old and new
-/// binaries alternated; bench/README.md, "Inlining the hot path").
+/// `bench/check_ratios.py` went from 1.074, 1.052, 1.047 (and 1.046, 1.048 in a later pair of
+/// runs) to 1.024, 1.030, 1.048 (bench/README.md, "Inlining the hot path").
 /// HOSM_OUT_OF_LINE marks what must stay out of line: the recompute of a stale result, which
 /// calls `commit` again (inlining it would be recursive), and the fault paths of `compute`
 /// and `commit`. Inlined, the fault paths made the update so large that GCC put the manifold

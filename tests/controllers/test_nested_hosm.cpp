@@ -144,6 +144,17 @@ TEST_CASE("NestedHOSM: finite-time convergence and accuracy order r - i on integ
     REQUIRE(sw.max_settling < 7.0);  // measured 5.69 s
     hosm::test::check_orders(sw);    // measured 3.80, 2.79, 1.88, 0.97
   }
+  SECTION("r = 5 with gains chosen here by simulation") {
+    // No published r = 5 set was found (docs/equations.md#nested-hosm); β = (0.35, 0.8, 4, 60),
+    // α = 2000 was chosen here from a grid and a random search on this sweep, not a default.
+    // Of 200 random sets within ±10 % of each gain, 174 settle before 20 s and pass
+    // check_orders on this sweep.
+    const FullState<5> law({2000.0, {0.35, 0.8, 4.0, 60.0}});
+    const auto sw = hosm::test::sweep_full_state(law, 30.0, 20.0);
+    REQUIRE(sw.finite);
+    REQUIRE(sw.max_settling < 10.0);  // measured 7.88 s
+    hosm::test::check_orders(sw);     // measured 5.18, 3.90, 2.86, 1.97, 1.00
+  }
 }
 
 // Output feedback: σ only, σ̇ … σ^{(r−1)} from Levant's differentiator of order r − 1 with

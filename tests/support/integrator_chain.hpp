@@ -104,7 +104,7 @@ Sweep<R> sweep_periods(const std::vector<double>& periods, Run&& run) {
 }
 
 /// Checks every fitted order against the theory r − i, within 0.1·(r − i) + 0.05 (the measured
-/// orders of the tests' sweeps are 0.92…1.03 times r − i; the lowest ratios are at r = 4, 5).
+/// orders of the tests' sweeps are 0.92…1.04 times r − i; the lowest ratios are at r = 4, 5).
 template <int R>
 void check_orders(const Sweep<R>& sw) {
   for (int i = 0; i < R; ++i) {

@@ -99,6 +99,30 @@ TEST_CASE("NestedHOSM: u is homogeneous of degree 0 and has no overflow in float
   REQUIRE(std::isfinite(l5.control({1e-30f, -1e-30f, 1e-38f, 0.0f, 1e-20f})));
 }
 
+TEST_CASE("NestedHOSM: a huge higher derivative does not zero the lower levels, in float as in double",
+          "[controllers][nested_hosm]") {
+  // One scale m over every level made N_{1,5} = m^4·(a_0/m)^{60/5·…} = ∞·0 = NaN in float once
+  // |σ⃛| ≥ 1e20 or |σ̈| ≥ 1e30 (m^4 overflows, the lower ratio underflows), and sign(NaN) = 0
+  // gave u = 0 instead of ±α. Each level's N now uses the largest a_j of that level only.
+  const std::array<float, 4> beta{0.35f, 0.8f, 4.0f, 60.0f};
+  const NestedHOSM<float, 5, NoDerivatives<float>> lf({3.0f, beta});
+  const NestedHOSM<double, 5, NoDerivatives<double>> ld(
+      {3.0, {0.35, 0.8, 4.0, 60.0}});
+  for (float big : {1e20f, 1e25f, 1e30f, 1e35f, 3e38f}) {
+    for (const std::array<float, 5> x : {std::array<float, 5>{1.0f, -2.0f, 0.5f, big, 0.0f},
+                                         std::array<float, 5>{-1.0f, 0.5f, big, -3.0f, 7.0f},
+                                         std::array<float, 5>{0.25f, big, -big, big, -1.0f},
+                                         std::array<float, 5>{0.0f, 0.0f, big, 0.0f, 0.0f}}) {
+      std::array<double, 5> xd{};
+      for (std::size_t i = 0; i < 5; ++i) xd[i] = static_cast<double>(x[i]);
+      CAPTURE(big, x[0], x[1], x[2], x[3], x[4]);
+      const float u = lf.control(x);
+      REQUIRE(std::fabs(u) == 3.0f);  // ±α, never 0 or NaN
+      REQUIRE(static_cast<double>(u) == ld.control(xd));
+    }
+  }
+}
+
 TEST_CASE("NestedHOSM: gains are validated naming the parameter",
           "[controllers][nested_hosm][config]") {
   using Law = FullState<3>;

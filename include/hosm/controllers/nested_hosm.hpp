@@ -34,22 +34,24 @@ struct NestedForm {
   [[nodiscard]] static S shape(const std::array<S, R>& x,
                                const std::array<S, R - 1>& beta) noexcept {
     constexpr int q = detail::lcm_up_to(R);
-    std::array<S, R> a{};  // a_j = |σ^{(j)}|^{1/(r−j)}, j = 0 … r − 2 (a_{r−1} unused)
-    S m{0};
-    for (int j = 0; j + 1 < R; ++j) {
-      const S v = std::fabs(flush_subnormal(x[static_cast<std::size_t>(j)]));
-      a[static_cast<std::size_t>(j)] = std::pow(v, S{1} / static_cast<S>(R - j));
-      m = std::max(m, a[static_cast<std::size_t>(j)]);
-    }
-    const S scale = m > S{0} ? m : S{1};
+    // N_{i,r} = m^{r−i}·(Σ_{j<i} (a_j/m)^q)^{(r−i)/q}, a_j = |σ^{(j)}|^{1/(r−j)}, with m the
+    // largest a_j of the level (j < i), kept as a running maximum: the sum is rescaled when m
+    // grows. Every ratio is ≤ 1 and m^{r−i} ≤ max_j max(|σ^{(j)}|, 1), so nothing overflows for
+    // finite σ^{(j)}; and N_{i,r} depends only on its own level's a_j, so a huge higher
+    // derivative cannot zero a lower level's N (a single m over all levels did, in float).
+    S m{0};    // max_{j<i} a_j
+    S sum{0};  // Σ_{j<i} (a_j/m)^q
     S phi = x[0];
-    S sum{0};
-    S scale_power = int_power(scale, R - 1);  // m^{r−i}, i = 1
     for (int i = 1; i < R; ++i) {
-      sum += flush_subnormal(detail::int_pow<q>(a[static_cast<std::size_t>(i - 1)] / scale));
-      const S n = scale_power * std::pow(sum, static_cast<S>(R - i) / static_cast<S>(q));
+      const S a = std::pow(std::fabs(flush_subnormal(x[static_cast<std::size_t>(i - 1)])),
+                           S{1} / static_cast<S>(R - i + 1));
+      const S grown = std::max(m, a);
+      const S scale = grown > S{0} ? grown : S{1};
+      sum = flush_subnormal(sum * detail::int_pow<q>(m / scale)) +
+            flush_subnormal(detail::int_pow<q>(a / scale));
+      m = grown;
+      const S n = int_power(scale, R - i) * std::pow(sum, static_cast<S>(R - i) / static_cast<S>(q));
       phi = x[static_cast<std::size_t>(i)] + beta[static_cast<std::size_t>(i - 1)] * n * sign(phi);
-      scale_power /= scale;
     }
     return sign(phi);
   }

@@ -697,21 +697,26 @@ namespace conf = hosm::test::conformance;
 
 // The lists (see the file comment). Catch2 forms every Case<Signal> of a list's cases and
 // signals. A build may narrow a list (-DHOSM_LAWS='(SmoothPICase)', to iterate on one case).
+// The cases whose gains are per channel (one per channel, or one for all) are named once and
+// also run the per-channel properties (check_per_channel_gains, check_bad_gain_on_channel_2) on
+// the vector signals. Not among them: NestedHOSM, QuasiContinuousHOSM (one set of β, α for
+// every channel: out of the per-channel scope) and the scalar-only and state-feedback lists.
+#define HOSM_PER_CHANNEL_LAW_CASES                                                           \
+  LinearCase, ContinuousFirstOrderCase, BoundaryLayerCase, IdealFiniteTimeCase,             \
+      FirstOrderSMCCase, ImplicitFirstOrderSMCCase, SmoothPICase, SuperTwistingCase,         \
+      GeneralizedSuperTwistingCase, ImplicitSuperTwistingCase, AdaptiveSuperTwistingCase,    \
+      TwistingCase, ContinuousTwistingCase, IntegratedTwistingCase, DeadbandedCase,          \
+      DisturbanceCompensationCase, Eq14SumCase, DeadbandedSumCase, InputGainCase,            \
+      ObserverCompensationCase, PIDCase, PIDBackCalculationCase, FixedTimeSMCCase
+#define HOSM_ESTIMATOR_CASES                                                                 \
+  SuperTwistingObserverCase, SuperTwistingFilterCase, NonlinearManifoldFilterCase,           \
+      FilterCascadeCase, LevantDifferentiatorCase, LinearDisturbanceObserverCase,            \
+      ExtendedStateObserverCase, HighGainObserverCase
 #ifndef HOSM_LAWS
-#define HOSM_LAWS                                                                            \
-  (LinearCase, ContinuousFirstOrderCase, BoundaryLayerCase, IdealFiniteTimeCase,            \
-   FirstOrderSMCCase, ImplicitFirstOrderSMCCase, SmoothPICase, SuperTwistingCase,             \
-   GeneralizedSuperTwistingCase, ImplicitSuperTwistingCase, AdaptiveSuperTwistingCase,        \
-   TwistingCase, ContinuousTwistingCase, IntegratedTwistingCase, DeadbandedCase,              \
-   DisturbanceCompensationCase, Eq14SumCase, DeadbandedSumCase, InputGainCase,                \
-   ObserverCompensationCase, PIDCase, PIDBackCalculationCase, NestedHOSMCase,                \
-   QuasiContinuousHOSMCase, FixedTimeSMCCase)
+#define HOSM_LAWS (HOSM_PER_CHANNEL_LAW_CASES, NestedHOSMCase, QuasiContinuousHOSMCase)
 #endif
 #ifndef HOSM_ESTIMATORS
-#define HOSM_ESTIMATORS                                                                      \
-  (SuperTwistingObserverCase, SuperTwistingFilterCase, NonlinearManifoldFilterCase,          \
-   FilterCascadeCase, LevantDifferentiatorCase, LinearDisturbanceObserverCase,               \
-   ExtendedStateObserverCase, HighGainObserverCase)
+#define HOSM_ESTIMATORS (HOSM_ESTIMATOR_CASES)
 #endif
 #ifndef HOSM_SCALAR_LAWS
 #define HOSM_SCALAR_LAWS (OutputFeedbackCase)
@@ -719,21 +724,8 @@ namespace conf = hosm::test::conformance;
 #ifndef HOSM_STATE_FEEDBACK_LAWS
 #define HOSM_STATE_FEEDBACK_LAWS (DiscreteLQRCase, HierarchicalSMCCase)
 #endif
-// The cases whose gains are per channel (one per channel, or one for all): the per-channel
-// properties (check_per_channel_gains, check_bad_gain_on_channel_2) on the vector signals.
-// Not in it: NestedHOSM, QuasiContinuousHOSM (one set of β, α for every channel: out of the
-// per-channel scope) and the scalar-only and state-feedback lists.
 #ifndef HOSM_PER_CHANNEL
-#define HOSM_PER_CHANNEL                                                                     \
-  (LinearCase, ContinuousFirstOrderCase, BoundaryLayerCase, IdealFiniteTimeCase,            \
-   FirstOrderSMCCase, ImplicitFirstOrderSMCCase, SmoothPICase, SuperTwistingCase,             \
-   GeneralizedSuperTwistingCase, ImplicitSuperTwistingCase, AdaptiveSuperTwistingCase,        \
-   TwistingCase, ContinuousTwistingCase, IntegratedTwistingCase, DeadbandedCase,              \
-   DisturbanceCompensationCase, Eq14SumCase, DeadbandedSumCase, ObserverCompensationCase,     \
-   PIDCase, PIDBackCalculationCase, FixedTimeSMCCase, SuperTwistingObserverCase,              \
-   SuperTwistingFilterCase, NonlinearManifoldFilterCase, FilterCascadeCase,                   \
-   LevantDifferentiatorCase, LinearDisturbanceObserverCase, ExtendedStateObserverCase,       \
-   HighGainObserverCase, InputGainCase)
+#define HOSM_PER_CHANNEL (HOSM_PER_CHANNEL_LAW_CASES, HOSM_ESTIMATOR_CASES)
 #endif
 #define HOSM_SIGNALS (float, double, Eigen::Vector3f, Eigen::Vector3d)
 #define HOSM_VECTORS (Eigen::Vector3f, Eigen::Vector3d)

@@ -465,7 +465,7 @@ class SampledController {
       const scalar_type t = time();
       for_each_channel<signal_type>([&](int i) {
         channel(u, i) = law_.output_channel(
-            Sample<scalar_type>{index_, t, flush_subnormal(channel(sigma, i)), period_}, i);
+            channel_sample_at(channel(sigma, i), t), i);
       });
     } else {
       u = law_.output(current_sample(sigma));
@@ -475,7 +475,7 @@ class SampledController {
   /// Channel i of the law's output on σ_i.
   [[nodiscard]] HOSM_HOT_PATH scalar_type channel_output(scalar_type sigma_i, int i) {
     if constexpr (by_channel) {
-      return law_.output_channel(Sample<scalar_type>{index_, time(), flush_subnormal(sigma_i), period_}, i);
+      return law_.output_channel(channel_sample_at(sigma_i, time()), i);
     } else if constexpr (std::floating_point<signal_type>) {
       return law_.output(current_sample(sigma_i));
     } else {
@@ -491,7 +491,7 @@ class SampledController {
       const scalar_type t = time();
       for_each_channel<signal_type>([&](int i) {
         const scalar_type u_i = channel(u_applied, i);
-        law_.advance_channel(Sample<scalar_type>{index_, t, flush_subnormal(channel(sigma, i)), period_}, u_i, i);
+        law_.advance_channel(channel_sample_at(channel(sigma, i), t), u_i, i);
         channel(held_, i) = u_i;
       });
     } else {
@@ -637,7 +637,7 @@ class SampledController {
       for (int i = 0; i < channels; ++i) {
         if (is_held(status_[at(i)])) continue;
         const scalar_type u_i = channel(u_applied, i);
-        law_.advance_channel(Sample<scalar_type>{index_, t, flush_subnormal(channel(book.sigma, i)), period_}, u_i, i);
+        law_.advance_channel(channel_sample_at(channel(book.sigma, i), t), u_i, i);
         channel(held_, i) = u_i;
       }
     } else {
@@ -661,6 +661,12 @@ class SampledController {
   /// (≤ the largest finite value) is false for NaN and ±Inf as well.
   [[nodiscard]] HOSM_HOT_PATH bool plausible(const signal_type& sigma) const noexcept {
     return max_abs_channel(sigma) <= sigma_bound_;
+  }
+
+  /// Channel i's sample at t = t_k: σ_i flushed of subnormals (t hoisted out of channel loops).
+  [[nodiscard]] HOSM_HOT_PATH Sample<scalar_type> channel_sample_at(scalar_type sigma_i,
+                                                                   scalar_type t) const noexcept {
+    return Sample<scalar_type>{index_, t, flush_subnormal(sigma_i), period_};
   }
 
   template <class V>
